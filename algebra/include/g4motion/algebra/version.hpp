@@ -1,0 +1,5 @@
+#pragma once
+namespace g4motion {
+/// The library version string.
+const char* version();
+}  // namespace g4motion

@@ -1,0 +1,1 @@
+g4motion_layer(fitting g4motion::motion Ceres::ceres)

@@ -1,0 +1,2 @@
+// fitting layer library unit.
+namespace g4motion::fitting_detail {}

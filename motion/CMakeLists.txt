@@ -1,0 +1,1 @@
+g4motion_layer(motion g4motion::algebra)

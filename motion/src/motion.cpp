@@ -1,0 +1,2 @@
+// motion layer library unit.
+namespace g4motion::motion_detail {}
