@@ -1,0 +1,215 @@
+// Bézier motions (Mullineux, Cripps & Cross 2018, Section 3): the additive combination of n + 1
+// control poses with Bernstein weights, S(t) = Σ_j N_j(u) S_j, N_j(u) = C(n,j)(1−u)^{n−j} u^j
+// (eqs. (5)–(6)), on a parameter domain [t0, t1] with u = (t − t0)/(t1 − t0).
+//
+// Evaluation (Bernstein sum, de Casteljau tableau of Fig. 1, derivatives) uses no heap memory:
+// the work buffers are std::arrays of kMaxDegree + 1 poses (common.hpp). Outside [t0, t1] the
+// polynomial is extrapolated (finite differences at the ends need that).
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "g4motion/algebra/pose.hpp"
+#include "g4motion/motion/common.hpp"
+
+namespace g4motion {
+
+/// The Bernstein polynomial B_{n,i}(u) = C(n,i)(1−u)^{n−i}u^i of eq. (6); 0 for i outside [0,n].
+template <class T>
+T bernstein(int n, int i, const T& u) {
+  if (n < 0 || i < 0 || i > n) return T(0);
+  T r = T(binomial(n, i));
+  const T v = T(1) - u;
+  for (int k = 0; k < i; ++k) r = r * u;
+  for (int k = 0; k < n - i; ++k) r = r * v;
+  return r;
+}
+
+namespace motion_detail {
+
+/// Σ_{i=0}^{m} C(m,i)(1−u)^{m−i}u^i b[i], by Horner's rule in the ratio u/(1−u) (or (1−u)/u for
+/// u > ½, so the ratio stays at most 1 in [0, 1]); `scaled` says whether the b[i] already carry
+/// the factors C(m,i).
+template <class T>
+Pose<T> bernstein_sum(const Pose<T>* b, int m, const T& u, bool scaled) {
+  const T v = T(1) - u;
+  Pose<T> acc;
+  T power(1);
+  if (u <= T(0.5)) {
+    const T s = u / v;
+    acc = b[m];
+    double c = 1.0;  // C(m, i), running downward from i = m
+    for (int i = m - 1; i >= 0; --i) {
+      c = c * static_cast<double>(i + 1) / static_cast<double>(m - i);
+      acc = acc * s + (scaled ? b[i] : b[i] * T(c));
+      power = power * v;
+    }
+    if (m == 0) return acc;
+    return acc * power;
+  }
+  const T s = v / u;
+  acc = b[0];
+  double c = 1.0;  // C(m, i), running upward from i = 0
+  for (int i = 1; i <= m; ++i) {
+    c = c * static_cast<double>(m - i + 1) / static_cast<double>(i);
+    acc = acc * s + (scaled ? b[i] : b[i] * T(c));
+    power = power * u;
+  }
+  return acc * power;
+}
+
+}  // namespace motion_detail
+
+/// A Bézier motion of degree n ≥ 1 (n + 1 control poses) on [t0, t1].
+template <class T>
+class BezierMotion {
+ public:
+  using Scalar = T;
+
+  /// Throws std::invalid_argument for fewer than 2 poses, more than kMaxDegree + 1, or t1 ≤ t0.
+  explicit BezierMotion(std::vector<Pose<T>> control_poses, T t0 = T(0), T t1 = T(1))
+      : poses_(std::move(control_poses)), t0_(t0), t1_(t1) {
+    if (poses_.size() < 2)
+      throw std::invalid_argument("BezierMotion: at least 2 control poses are required");
+    motion_detail::check_degree(static_cast<int>(poses_.size()) - 1, "BezierMotion");
+    if (!(t1_ > t0_)) throw std::invalid_argument("BezierMotion: the domain needs t1 > t0");
+    inv_length_ = T(1) / (t1_ - t0_);
+    const int n = degree();
+    scaled_.reserve(poses_.size());
+    for (int i = 0; i <= n; ++i) scaled_.push_back(poses_[i] * T(binomial(n, i)));
+  }
+
+  int degree() const { return static_cast<int>(poses_.size()) - 1; }
+  const std::vector<Pose<T>>& control_poses() const { return poses_; }
+  T t0() const { return t0_; }
+  T t1() const { return t1_; }
+  /// The local parameter u = (t − t0)/(t1 − t0).
+  T local_parameter(const T& t) const { return (t - t0_) * inv_length_; }
+
+  /// S(t) as the Bernstein sum of eqs. (5)–(6) (Horner's rule in u/(1−u)). No heap.
+  Pose<T> evaluate(const T& t) const {
+    return motion_detail::bernstein_sum(scaled_.data(), degree(), local_parameter(t), true);
+  }
+  Pose<T> operator()(const T& t) const { return evaluate(t); }
+
+  /// S(t) by the additive de Casteljau tableau of Fig. 1: each entry (1−u)U + uV. No heap.
+  Pose<T> evaluate_de_casteljau(const T& t) const {
+    const T u = local_parameter(t);
+    const T v = T(1) - u;
+    motion_detail::PoseBuffer<T> b;
+    const int n = degree();
+    for (int i = 0; i <= n; ++i) b[i] = poses_[i];
+    for (int r = 1; r <= n; ++r)
+      for (int i = 0; i <= n - r; ++i) b[i] = b[i] * v + b[i + 1] * u;
+    return b[0];
+  }
+
+  /// d^k S/dt^k (k ≥ 0, with respect to t on [t0, t1]) through the hodograph:
+  /// S^{(k)} = n!/(n−k)! (t1−t0)^{−k} Σ_i B_{n−k,i}(u) Δ^k S_i; zero for k > n. No heap.
+  Pose<T> derivative(const T& t, int order = 1) const {
+    motion_detail::check_order(order, "BezierMotion::derivative");
+    if (order == 0) return evaluate(t);
+    const int n = degree();
+    if (order > n) return Pose<T>::zero();
+    motion_detail::PoseBuffer<T> b;
+    for (int i = 0; i <= n; ++i) b[i] = poses_[i];
+    T factor(1);
+    for (int r = 1; r <= order; ++r) {
+      for (int i = 0; i <= n - r; ++i) b[i] = b[i + 1] - b[i];
+      factor = factor * T(n - r + 1) * inv_length_;
+    }
+    return motion_detail::bernstein_sum(b.data(), n - order, local_parameter(t), false) * factor;
+  }
+
+  /// S, S' and S'' at t.
+  PoseDerivatives<T> evaluate_with_derivatives(const T& t) const {
+    return {evaluate(t), derivative(t, 1), derivative(t, 2)};
+  }
+
+  /// Batched evaluation: out[i] = S(ts[i]). Throws std::invalid_argument if the sizes differ.
+  void evaluate(std::span<const T> ts, std::span<Pose<T>> out) const {
+    if (ts.size() != out.size())
+      throw std::invalid_argument("BezierMotion::evaluate: parameter and output sizes differ");
+    for (std::size_t i = 0; i < ts.size(); ++i) out[i] = evaluate(ts[i]);
+  }
+  /// out.size() samples equally spaced over [t0, t1], both ends included (one sample: t0).
+  void sample_uniform(std::span<Pose<T>> out) const {
+    const std::size_t m = out.size();
+    if (m == 0) return;
+    if (m == 1) {
+      out[0] = evaluate(t0_);
+      return;
+    }
+    const int n = degree();
+    const T step = T(1) / T(static_cast<double>(m - 1));
+    for (std::size_t i = 0; i < m; ++i) {
+      const T u = (i + 1 == m) ? T(1) : T(static_cast<double>(i)) * step;
+      out[i] = motion_detail::bernstein_sum(scaled_.data(), n, u, true);
+    }
+  }
+
+  /// The same motion as a Bézier motion of degree n + 1:
+  /// Q_i = (i/(n+1)) S_{i−1} + (1 − i/(n+1)) S_i.
+  BezierMotion elevate_degree() const {
+    const int n = degree();
+    std::vector<Pose<T>> q;
+    q.reserve(poses_.size() + 1);
+    q.push_back(poses_[0]);
+    for (int i = 1; i <= n; ++i) {
+      const T a = T(static_cast<double>(i) / static_cast<double>(n + 1));
+      q.push_back(poses_[i - 1] * a + poses_[i] * (T(1) - a));
+    }
+    q.push_back(poses_[n]);
+    return BezierMotion(std::move(q), t0_, t1_);
+  }
+
+  /// Split at t0 < t < t1 (de Casteljau): the two halves on [t0, t] and [t, t1], each equal to
+  /// this motion there. Throws std::invalid_argument if t is not strictly inside the domain.
+  std::pair<BezierMotion, BezierMotion> subdivide(const T& t) const {
+    if (!(t > t0_ && t < t1_))
+      throw std::invalid_argument("BezierMotion::subdivide: the parameter must lie inside (t0, t1)");
+    const T u = local_parameter(t);
+    const T v = T(1) - u;
+    const int n = degree();
+    std::vector<Pose<T>> b(poses_), left(poses_.size()), right(poses_.size());
+    left[0] = b[0];
+    right[n] = b[n];
+    for (int r = 1; r <= n; ++r) {
+      for (int i = 0; i <= n - r; ++i) b[i] = b[i] * v + b[i + 1] * u;
+      left[r] = b[0];
+      right[n - r] = b[n - r];
+    }
+    return {BezierMotion(std::move(left), t0_, t), BezierMotion(std::move(right), t, t1_)};
+  }
+
+  /// The same parametrized motion on a new domain [t0, t1] (control poses unchanged).
+  BezierMotion with_domain(const T& t0, const T& t1) const { return BezierMotion(poses_, t0, t1); }
+
+  /// A motion with f applied to every control pose (e.g. a change of frame, invariance.hpp).
+  template <class F>
+  BezierMotion map_control_poses(F f) const {
+    std::vector<Pose<T>> q;
+    q.reserve(poses_.size());
+    for (const auto& p : poses_) q.push_back(f(p));
+    return BezierMotion(std::move(q), t0_, t1_);
+  }
+
+  /// max_i w(S_i): the scale against which a small weight S̄(t)S(t) counts as degenerate.
+  T reference_weight() const {
+    T w(0);
+    for (const auto& p : poses_)
+      if (p.weight().scalar > w) w = p.weight().scalar;
+    return w;
+  }
+
+ private:
+  std::vector<Pose<T>> poses_;
+  std::vector<Pose<T>> scaled_;  // C(n,i) S_i, for the Horner evaluation
+  T t0_, t1_, inv_length_;
+};
+
+}  // namespace g4motion

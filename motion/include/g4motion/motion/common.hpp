@@ -1,0 +1,55 @@
+// Shared pieces of the motion layer: the fixed evaluation capacity, binomials, and the bundle of a
+// pose with its first two parameter derivatives.
+#pragma once
+
+#include <array>
+#include <stdexcept>
+#include <string>
+
+#include "g4motion/algebra/pose.hpp"
+
+namespace g4motion {
+
+/// The largest degree a motion may have. Evaluation uses fixed-capacity stack buffers of
+/// kMaxDegree + 1 poses (no heap allocation); constructing a motion of a larger degree throws
+/// std::invalid_argument naming this limit.
+inline constexpr int kMaxDegree = 32;
+
+/// The binomial coefficient C(n, k) as a double (exact for n ≤ 56; 0 outside 0 ≤ k ≤ n).
+inline double binomial(int n, int k) {
+  if (k < 0 || k > n) return 0.0;
+  if (k > n - k) k = n - k;
+  double r = 1.0;
+  for (int i = 1; i <= k; ++i) r = r * static_cast<double>(n - k + i) / static_cast<double>(i);
+  return r;
+}
+
+/// S, dS/dt and d²S/dt² at one parameter (what kinematics needs).
+template <class T>
+struct PoseDerivatives {
+  Pose<T> pose;
+  Pose<T> first;
+  Pose<T> second;
+};
+
+namespace motion_detail {
+
+inline void check_degree(int degree, const char* who) {
+  if (degree < 1)
+    throw std::invalid_argument(std::string(who) + ": the degree must be at least 1");
+  if (degree > kMaxDegree)
+    throw std::invalid_argument(std::string(who) + ": degree " + std::to_string(degree) +
+                                " exceeds the maximum supported degree " +
+                                std::to_string(kMaxDegree) + " (g4motion::kMaxDegree)");
+}
+
+inline void check_order(int order, const char* who) {
+  if (order < 0) throw std::invalid_argument(std::string(who) + ": negative derivative order");
+}
+
+/// Stack storage for up to kMaxDegree + 1 poses.
+template <class T>
+using PoseBuffer = std::array<Pose<T>, kMaxDegree + 1>;
+
+}  // namespace motion_detail
+}  // namespace g4motion
