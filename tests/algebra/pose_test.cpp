@@ -85,6 +85,14 @@ TEST(Pose, ProductComposesLeftFactorFirst) {
   }
 }
 
+TEST(Pose, VectorizedProductEqualsTheWrittenOutProduct) {
+  std::mt19937_64 rng(33);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const P a = random_element(rng), b = random_element(rng);
+    EXPECT_LT(max_abs_diff(a * b, P::product_generic(a, b)), 1e-14);
+  }
+}
+
 TEST(Pose, ProductIsAssociativeAndReverseIsAnAntiAutomorphism) {
   std::mt19937_64 rng(3);
   for (int trial = 0; trial < 100; ++trial) {

@@ -29,6 +29,7 @@
 #include <ostream>
 #include <span>
 #include <stdexcept>
+#include <type_traits>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -83,6 +84,61 @@ template <class T>
 inline Vector3<T> qvec(const Quat<T>& a) {
   return Vector3<T>(a.x, a.y, a.z);
 }
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#define G4MOTION_HAVE_VECTOR_EXTENSIONS 1
+// Four-lane double vectors for the pose product of doubles, compiled for AVX2/FMA and chosen at run
+// time when the processor has them (the rest of the build stays baseline x86-64). With a quaternion held as lanes [w x y z], the Hamilton product is
+//   q⊗r = q.w[r.w r.x r.y r.z] + q.x[−r.x r.w −r.z r.y] + q.y[−r.y r.z r.w −r.x]
+//       + q.z[−r.z −r.y r.x r.w].
+typedef double v4d __attribute__((vector_size(32)));
+typedef long long v4i __attribute__((vector_size(32)));
+/// The right-hand factor r with its three signed lane permutations, prepared once and reused.
+struct QuatOperand {
+  v4d r, px, py, pz;
+  __attribute__((target("avx2,fma"), always_inline)) explicit QuatOperand(const v4d& q)
+      : r(q),
+        px(__builtin_shuffle(q, v4i{1, 0, 3, 2}) * v4d{-1, 1, -1, 1}),
+        py(__builtin_shuffle(q, v4i{2, 3, 0, 1}) * v4d{-1, 1, 1, -1}),
+        pz(__builtin_shuffle(q, v4i{3, 2, 1, 0}) * v4d{-1, -1, 1, 1}) {}
+};
+// (Vectors are passed by reference only: by value they would change the ABI without AVX.)
+__attribute__((target("avx2,fma"), always_inline)) inline void quat_mul_add(const v4d& q, const QuatOperand& r, v4d& acc) {
+  acc += v4d{q[0], q[0], q[0], q[0]} * r.r + v4d{q[1], q[1], q[1], q[1]} * r.px +
+         v4d{q[2], q[2], q[2], q[2]} * r.py + v4d{q[3], q[3], q[3], q[3]} * r.pz;
+}
+/// out = a·b for poses of doubles in the paper's coefficient order (see Pose::product_generic):
+/// qa = (s, −b23, b13, −b12), qd = (p, t1, t2, t3); (qa, qd)(qa', qd') = (qa qa', qa qd' + qd qa').
+__attribute__((target("avx2,fma"), noinline)) inline void product_double_avx2(const double* a,
+                                                                           const double* b,
+                                                                           double* out) {
+  v4d al, ah, bl, bh;  // [s t1 t2 t3], [b12 b13 b23 p]
+  __builtin_memcpy(&al, a, sizeof al);
+  __builtin_memcpy(&ah, a + 4, sizeof ah);
+  __builtin_memcpy(&bl, b, sizeof bl);
+  __builtin_memcpy(&bh, b + 4, sizeof bh);
+  const v4d sign{1, -1, 1, -1};
+  const v4d qa = __builtin_shuffle(al, ah, v4i{0, 6, 5, 4}) * sign;
+  const v4d qd = __builtin_shuffle(al, ah, v4i{7, 1, 2, 3});
+  const QuatOperand ba(__builtin_shuffle(bl, bh, v4i{0, 6, 5, 4}) * sign);
+  const QuatOperand bd(__builtin_shuffle(bl, bh, v4i{7, 1, 2, 3}));
+  v4d real{0, 0, 0, 0}, dual{0, 0, 0, 0};
+  quat_mul_add(qa, ba, real);
+  quat_mul_add(qa, bd, dual);
+  quat_mul_add(qd, ba, dual);
+  const v4d lo = __builtin_shuffle(real, dual, v4i{0, 5, 6, 7});
+  const v4d hi = __builtin_shuffle(real, dual, v4i{3, 2, 1, 4}) * v4d{-1, 1, -1, 1};
+  __builtin_memcpy(out, &lo, sizeof lo);
+  __builtin_memcpy(out + 4, &hi, sizeof hi);
+}
+/// Whether the processor running this has AVX2 and FMA (checked once).
+inline bool cpu_has_avx2_fma() {
+  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return has;
+}
+#else
+#define G4MOTION_HAVE_VECTOR_EXTENSIONS 0
+#endif
 
 // sqrt(machine epsilon) of the scalar type: the switch-over point to Taylor series in the
 // exp/log formulas, chosen so that the series (kept to φ⁴) is exact to machine precision.
@@ -221,6 +277,22 @@ class Pose {
   // ---- algebra ------------------------------------------------------------------------------
   /// Geometric product, reduced as ε → 0 (file comment). S_A * S_B: S_A acts first.
   friend Pose operator*(const Pose& a, const Pose& b) {
+#if G4MOTION_HAVE_VECTOR_EXTENSIONS
+    if constexpr (std::is_same_v<T, double>) {
+      if (detail::cpu_has_avx2_fma()) {
+        Pose out{Uninitialized{}};
+        detail::product_double_avx2(a.c_.data(), b.c_.data(), out.c_.data());
+        return out;
+      }
+      return product_generic(a, b);
+    } else
+#endif
+    {
+      return product_generic(a, b);
+    }
+  }
+  /// The same product written out coefficient by coefficient (any scalar type).
+  static Pose product_generic(const Pose& a, const Pose& b) {
     const T& as = a.c_[0]; const T& at1 = a.c_[1]; const T& at2 = a.c_[2]; const T& at3 = a.c_[3];
     const T& a12 = a.c_[4]; const T& a13 = a.c_[5]; const T& a23 = a.c_[6]; const T& ap = a.c_[7];
     const T& bs = b.c_[0]; const T& bt1 = b.c_[1]; const T& bt2 = b.c_[2]; const T& bt3 = b.c_[3];
@@ -396,6 +468,8 @@ class Pose {
   }
 
  private:
+  struct Uninitialized {};
+  explicit Pose(Uninitialized) {}
   std::array<T, 8> c_;
 };
 

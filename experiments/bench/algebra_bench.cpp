@@ -1,0 +1,103 @@
+// Algebra benchmarks (issue 2): the fast pose product and batched point transform against
+// Eigen's Isometry3d, and the exact Laurent-series multivector product against the fast product.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "g4motion/algebra/pose.hpp"
+
+namespace {
+
+using g4motion::Pose;
+using V3 = Eigen::Vector3d;
+
+constexpr std::size_t kPool = 1024;  // poses cycled through, so nothing is constant-folded
+constexpr std::size_t kPoints = 4096;
+
+std::vector<Pose<double>> random_poses(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Pose<double>> out;
+  out.reserve(kPool);
+  for (std::size_t i = 0; i < kPool; ++i) {
+    const V3 axis = V3(u(rng), u(rng), u(rng)).normalized();
+    out.push_back(Pose<double>::from_position_axis_angle(V3(u(rng), u(rng), u(rng)) * 5.0, axis,
+                                                         3.0 * u(rng)));
+  }
+  return out;
+}
+
+std::vector<V3> random_points() {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> u(-10.0, 10.0);
+  std::vector<V3> pts(kPoints);
+  for (auto& p : pts) p = V3(u(rng), u(rng), u(rng));
+  return pts;
+}
+
+void pose_product_g4motion(benchmark::State& state) {
+  const auto a = random_poses(1), b = random_poses(2);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Pose<double> c = a[i] * b[i];
+    benchmark::DoNotOptimize(c);
+    i = (i + 1) & (kPool - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(pose_product_g4motion)->Name("pose_product/g4motion");
+
+void pose_product_eigen(benchmark::State& state) {
+  const auto pa = random_poses(1), pb = random_poses(2);
+  std::vector<Eigen::Isometry3d> a, b;
+  for (std::size_t k = 0; k < kPool; ++k) {
+    a.push_back(pa[k].to_isometry());
+    b.push_back(pb[k].to_isometry());
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Eigen::Isometry3d c = b[i] * a[i];
+    benchmark::DoNotOptimize(c);
+    i = (i + 1) & (kPool - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(pose_product_eigen)->Name("pose_product/eigen_isometry3d");
+
+void point_transform_batch_g4motion(benchmark::State& state) {
+  const auto poses = random_poses(3);
+  const auto in = random_points();
+  std::vector<V3> out(kPoints);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    g4motion::transform_points<double>(poses[i], in, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    i = (i + 1) & (kPool - 1);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kPoints));
+}
+BENCHMARK(point_transform_batch_g4motion)->Name("point_transform_batch/g4motion");
+
+void point_transform_batch_eigen(benchmark::State& state) {
+  const auto poses = random_poses(3);
+  std::vector<Eigen::Isometry3d> isos;
+  for (const auto& p : poses) isos.push_back(p.to_isometry());
+  const auto in = random_points();
+  std::vector<V3> out(kPoints);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Eigen::Isometry3d& iso = isos[i];
+    for (std::size_t k = 0; k < kPoints; ++k) out[k] = iso * in[k];
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    i = (i + 1) & (kPool - 1);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kPoints));
+}
+BENCHMARK(point_transform_batch_eigen)->Name("point_transform_batch/eigen_isometry3d");
+
+}  // namespace
