@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Runs every Google Benchmark of g4motion once (3 repetitions, medians) in a Release build and
+# writes build/bench/benchmarks.json (Google Benchmark JSON) and build/bench/report.md (the
+# targets of the issues as ratios measured in this one run).
+# Usage: scripts/bench.sh [extra Google Benchmark flags, e.g. --benchmark_filter=pose_]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+bash scripts/install-deps.sh
+bash scripts/build.sh build/release -DCMAKE_BUILD_TYPE=Release > /dev/null
+mkdir -p build/bench
+build/release/experiments/g4motion_bench \
+  --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+  --benchmark_out=build/bench/benchmarks.json --benchmark_out_format=json "$@"
+/usr/bin/python3 scripts/bench_report.py build/bench/benchmarks.json | tee build/bench/report.md
