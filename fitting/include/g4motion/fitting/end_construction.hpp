@@ -1,0 +1,251 @@
+// The end construction of Mullineux, Cripps & Cross (CAGD 2018), Section 5, Theorem 5.1:
+// from a pose S0, the velocity v of a reference point and the world angular velocity Ω at the
+// start of a motion, the second control pose S1.
+//
+// The rate. For a Bézier motion of degree n on [t0, t1], S'(t0) = m (S1 − S0) with
+// m = n/(t1 − t0); the paper works on [0, 1] and writes 2n = 2m. For a clamped B-spline of
+// degree d with knots u, m = d/(u_{d+1} − u_1) at the start and d/(u_{M−1} − u_{M−d−1}) at the
+// far end (M + 1 knots). Everything below takes the rate m; see bezier_end_rate() and
+// bspline_end_rates().
+//
+// Conventions (errata.md): k = Ω/|Ω|, w1 = (v·k)k, w0 = v − w1, i = w0/|w0|, j = k × i,
+// ρ0 = |w0|/|Ω|, c0 = q0 + ρ0 j; sin β0 = |Ω|/(2m) (eq. (15)), cos β0 > 0 by default;
+// T0 = 1 + ½εe0c0 (eq. (11)), R0 = cos β0 + sin β0 b (eq. (12)) with b = k1e23 + k2e31 + k3e12;
+// the axial translation (eq. (13), corrected by the erratum) is T = 1 + εαe0k with
+// α = v·k/(2m cos β0); S1 = S0 T̄0 R0 T0 T (eq. (10)).
+//
+// The equivalent closed form (errata.md): S1 = S0 T̄q X Tq with Tq = T(q0) and
+//   X = cos β0 + (Ω/2m)·(e23, e31, e12) + εe0 v/(2m) + ε (Ω·v)/(4m² cos β0) ω.
+// It is what end_control_pose() evaluates: it has no division by |Ω| or |w0| and so is
+// continuous through the limits Ω → 0 (S1 = S0 T(v/m), pure translation), v ∥ Ω (screw about
+// the axis through q0) and v = 0 (pure rotation about q0). end_control_pose_theorem51() follows
+// eqs. (10)–(15) literally (with c0 − q0 = Ω × v/|Ω|², which is ρ0 j and stays defined at
+// w0 = 0) and serves as the independent check.
+//
+// The solution family (errata.md, "Where the construction breaks down"): with Y = S̄0 S1 and
+// S0 unit, the constraints fix the bivector part of Tq Y T̄q to (Ω/2m)·b + εe0 v/(2m); its scalar
+// and εω parts (equal to those of Y) are free. Unit S1 forces the scalar to ±cos β0 and the εω
+// part to (Ω·v)/(4m² scalar); any other choice (e.g. scalar 1) gives a non-unit S1 that still
+// meets the constraints, for any |Ω| (end_control_pose_family()).
+//
+// All functions are templates on the scalar (double, ceres::Jet, Boost.Multiprecision).
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "g4motion/algebra/pose.hpp"
+
+namespace g4motion::fitting {
+
+/// Which root of sin β0 = |Ω|/(2m) (eq. (15)): cos β0 > 0 (the paper's choice) or cos β0 < 0.
+enum class EndRoot { positive_cos, negative_cos };
+
+/// |Ω| ≥ 2m: no unit S1 exists (sin β0 ≥ 1). `required_rate` is |Ω|/2; a rate m must exceed it.
+class InfeasibleEndError : public std::domain_error {
+ public:
+  InfeasibleEndError(const std::string& what, double omega_norm, double rate)
+      : std::domain_error(what), omega_norm_(omega_norm), rate_(rate) {}
+  double omega_norm() const { return omega_norm_; }
+  double rate() const { return rate_; }
+  /// The smallest Bézier degree n with |Ω| < 2n/(t1 − t0).
+  int smallest_bezier_degree(double t0, double t1) const {
+    return static_cast<int>(std::floor(omega_norm_ * (t1 - t0) / 2.0)) + 1;
+  }
+
+ private:
+  double omega_norm_;
+  double rate_;
+};
+
+/// The free parts of S̄0 S1 (see the file comment): its scalar and its εω coefficient.
+template <class T>
+struct EndFreeParts {
+  T scalar;
+  T omega;
+};
+
+/// The rate m = n/(t1 − t0) of a Bézier motion of degree n on [t0, t1] (S'(t0) = m(S1 − S0),
+/// S'(t1) = m(Sn − Sn−1)).
+inline double bezier_end_rate(int degree, double t0, double t1) {
+  return static_cast<double>(degree) / (t1 - t0);
+}
+
+/// The rates at the two ends of a clamped B-spline of degree d with knots u_0..u_M:
+/// S'(u_0) = d/(u_{d+1} − u_1) (P1 − P0) and S'(u_M) = d/(u_{M−1} − u_{M−d−1}) (P_last − P_last−1).
+struct EndRates {
+  double start;
+  double end;
+};
+inline EndRates bspline_end_rates(int degree, const std::vector<double>& knots) {
+  const std::size_t d = static_cast<std::size_t>(degree);
+  const std::size_t m = knots.size() - 1;
+  if (knots.size() < 2 * d + 2) throw std::invalid_argument("bspline_end_rates: too few knots");
+  return {degree / (knots[d + 1] - knots[1]), degree / (knots[m - 1] - knots[m - d - 1])};
+}
+
+/// Non-deduced parameter types, so that Eigen expressions and plain numbers convert.
+template <class T>
+using Vec3 = std::type_identity_t<Vector3<T>>;
+template <class T>
+using Same = std::type_identity_t<T>;
+
+namespace detail {
+
+template <class T>
+double scalar_value(const T& x) {
+  if constexpr (requires { x.a; })
+    return static_cast<double>(x.a);  // ceres::Jet
+  else
+    return static_cast<double>(x);
+}
+
+/// sin β0 = |Ω|/(2m) (eq. (15)) and cos β0 of the chosen sign; throws InfeasibleEndError when
+/// |Ω| ≥ 2m.
+template <class T>
+void half_angle(const Vector3<T>& omega, const T& rate, EndRoot root, T& sin_beta, T& cos_beta) {
+  using std::sqrt;
+  const T norm2 = omega.dot(omega);
+  // s² = |Ω|²/(4m²), computed without a square root so that Jets stay smooth at Ω = 0.
+  const T s2 = norm2 / (T(4) * rate * rate);
+  if (!(rate > T(0)))
+    throw std::invalid_argument("end construction: the rate n/(t1 - t0) must be positive");
+  if (!(s2 < T(1))) {
+    const double on = std::sqrt(scalar_value(norm2));
+    throw InfeasibleEndError("end construction: |Omega| = " + std::to_string(on) +
+                                 " >= 2n/(t1 - t0) = " + std::to_string(2 * scalar_value(rate)) +
+                                 ": sin(beta0) = |Omega|/(2n) >= 1 has no unit solution",
+                             on, scalar_value(rate));
+  }
+  cos_beta = sqrt(T(1) - s2);
+  if (root == EndRoot::negative_cos) cos_beta = -cos_beta;
+  sin_beta = norm2 > T(0) ? T(sqrt(norm2)) / (T(2) * rate) : T(0);
+}
+
+/// The element X of the closed form with given scalar and εω parts: scalar + (Ω/2m)·b +
+/// εe0 v/(2m) + ε·omega·ω, i.e. in the coefficient order 1, εe01, εe02, εe03, e12, e13, e23, εω
+/// (b = Ω1 e23 + Ω2 e31 + Ω3 e12, and e13 = −e31).
+template <class T>
+Pose<T> x_element(const Vector3<T>& v, const Vector3<T>& omega, const T& rate, const T& scalar,
+                  const T& omega_part) {
+  const T h = T(1) / (T(2) * rate);
+  return Pose<T>(scalar, v.x() * h, v.y() * h, v.z() * h, omega.z() * h, -omega.y() * h,
+                 omega.x() * h, omega_part);
+}
+
+}  // namespace detail
+
+/// S1 by the closed form S0 T̄q X Tq (errata.md), with q0 the world position of the body point
+/// `reference_point` under S0. v and Ω are derivatives with respect to the motion's parameter;
+/// `rate` is m (see the file comment). Throws InfeasibleEndError when |Ω| ≥ 2m.
+template <class T>
+Pose<T> end_control_pose(const Pose<T>& s0, const Vec3<T>& reference_point,
+                         const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
+                         const Same<T>& rate, EndRoot root = EndRoot::positive_cos) {
+  T sb, cb;
+  detail::half_angle(angular_velocity, rate, root, sb, cb);
+  // εω part: (Ω·v)/(4m² cos β0), which makes X̄X = 1 (qa·qd = 0).
+  const T w = angular_velocity.dot(velocity) / (T(4) * rate * rate * cb);
+  const Pose<T> x = detail::x_element(velocity, angular_velocity, rate, cb, w);
+  const Pose<T> tq = Pose<T>::translation(s0.transform_point(reference_point));
+  return s0 * tq.reverse() * x * tq;
+}
+
+/// S1 by Theorem 5.1 as printed, eqs. (10)–(15), with the eq. (13) erratum (T = 1 + εαe0k,
+/// α = v·k/(2m cos β0)). At Ω = 0 exactly (no instantaneous axis) it returns the limit
+/// S0 T(v/m)·(cos β0 = ±1). Numerically it loses accuracy like ε_mach·|v|/|Ω| as Ω → 0 (the
+/// axis point c0 recedes to infinity); end_control_pose() does not.
+template <class T>
+Pose<T> end_control_pose_theorem51(const Pose<T>& s0, const Vec3<T>& reference_point,
+                                   const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
+                                   const Same<T>& rate, EndRoot root = EndRoot::positive_cos) {
+  using std::sqrt;
+  T sb, cb;
+  detail::half_angle(angular_velocity, rate, root, sb, cb);
+  const T norm2 = angular_velocity.dot(angular_velocity);
+  if (!(norm2 > T(0))) {
+    // The limit Ω → 0: X = cos β0 + εe0 v/(2m), i.e. the pure translation S0 T(v/m) for
+    // cos β0 = 1 (errata.md).
+    return s0 * detail::x_element(velocity, angular_velocity, rate, cb, T(0));
+  }
+  const T norm = sqrt(norm2);
+  const Vector3<T> k = angular_velocity / norm;
+  const Vector3<T> q0 = s0.transform_point(reference_point);
+  // w1 = (v·k)k, w0 = v − w1; ρ0 j = (|w0|/|Ω|) k × w0/|w0| = Ω × v/|Ω|² (0 when w0 = 0).
+  const T vk = velocity.dot(k);
+  const Vector3<T> rho_j = angular_velocity.cross(velocity) / norm2;
+  const Vector3<T> c0 = q0 + rho_j;                                 // the axis point (X0, Y0, Z0)
+  const Pose<T> t0 = Pose<T>::translation(c0);                      // eq. (11)
+  const Pose<T> r0(cb, T(0), T(0), T(0), sb * k.z(), -sb * k.y(), sb * k.x(), T(0));  // eq. (12)
+  const T alpha = vk / (T(2) * rate * cb);                          // (14) ⊥ part, with erratum
+  const Pose<T> ta = Pose<T>::translation(T(2) * alpha * k);        // eq. (13): 1 + εαe0k
+  return s0 * t0.reverse() * r0 * t0 * ta;                          // eq. (10)
+}
+
+/// The whole solution family: S1 = S0 T̄q Y Tq with Y = free.scalar + (Ω/2m)·b + εe0 v/(2m) +
+/// ε·free.omega·ω. Meets the velocity constraints for any |Ω| (S1 is unit only when
+/// free.scalar = ±cos β0 and free.omega = (Ω·v)/(4m² free.scalar)). free.scalar must be non-zero
+/// for S(t) to keep a non-zero weight near the end.
+template <class T>
+Pose<T> end_control_pose_family(const Pose<T>& s0, const Vec3<T>& reference_point,
+                                const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
+                                const Same<T>& rate, const EndFreeParts<T>& free) {
+  if (!(rate > T(0)))
+    throw std::invalid_argument("end construction: the rate n/(t1 - t0) must be positive");
+  const Pose<T> x = detail::x_element(velocity, angular_velocity, rate, free.scalar, free.omega);
+  const Pose<T> tq = Pose<T>::translation(s0.transform_point(reference_point));
+  return s0 * tq.reverse() * x * tq;
+}
+
+/// A member of the family that exists for every |Ω|: scalar 1 and εω part (Ω·v)/(4m²), so that
+/// Y is a positive scalar multiple √(1 + |Ω|²/4m²) of a unit pose.
+template <class T>
+EndFreeParts<T> scaled_unit_free_parts(const Vector3<T>& velocity,
+                                       const Vec3<T>& angular_velocity, const Same<T>& rate) {
+  return {T(1), angular_velocity.dot(velocity) / (T(4) * rate * rate)};
+}
+
+/// The free parts of the unit solution with the given root (for comparison with a fit).
+template <class T>
+EndFreeParts<T> unit_free_parts(const Vector3<T>& velocity, const Vec3<T>& angular_velocity,
+                                const Same<T>& rate, EndRoot root = EndRoot::positive_cos) {
+  T sb, cb;
+  detail::half_angle(angular_velocity, rate, root, sb, cb);
+  return {cb, angular_velocity.dot(velocity) / (T(4) * rate * rate * cb)};
+}
+
+/// The far end by time reversal: S_{n−1} from S_n, v1, Ω1 is the start construction with
+/// (v, Ω) → (−v1, −Ω1) (errata.md, "The end t = 1").
+template <class T>
+Pose<T> far_end_control_pose(const Pose<T>& sn, const Vec3<T>& reference_point,
+                             const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
+                             const Same<T>& rate, EndRoot root = EndRoot::positive_cos) {
+  return end_control_pose(sn, reference_point, Vector3<T>(-velocity), Vector3<T>(-angular_velocity),
+                          rate, root);
+}
+
+template <class T>
+Pose<T> far_end_control_pose_family(const Pose<T>& sn, const Vec3<T>& reference_point,
+                                    const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
+                                    const Same<T>& rate, const EndFreeParts<T>& free) {
+  return end_control_pose_family(sn, reference_point, Vector3<T>(-velocity),
+                                 Vector3<T>(-angular_velocity), rate, free);
+}
+
+/// The world twist of a motion at a pose S with reference point velocity v and world angular
+/// velocity Ω, as the element W with S' = S·W (W = T̄q ((Ω/2)·b + ½εe0 v) Tq, a bivector;
+/// q the reference point's world position). Used for interior velocity constraints.
+template <class T>
+Pose<T> world_twist(const Pose<T>& s, const Vec3<T>& reference_point, const Vec3<T>& velocity,
+                    const Vec3<T>& angular_velocity) {
+  // x_element with rate 1 and zero scalar/εω parts is (Ω/2)·b + εe0 v/2.
+  const Pose<T> x = detail::x_element(velocity, angular_velocity, T(1), T(0), T(0));
+  const Pose<T> tq = Pose<T>::translation(s.transform_point(reference_point));
+  return tq.reverse() * x * tq;
+}
+
+}  // namespace g4motion::fitting

@@ -1,0 +1,183 @@
+// Motions through poses with velocity constraints (Mullineux, Cripps & Cross 2018, Sections 5–6).
+//
+// Bézier: the end control pose pairs come from Theorem 5.1 (end_construction.hpp); the other
+// control poses solve the linear system of the remaining constraints, S(t_k) = P_k (eq. (5)) and,
+// for an interior velocity, S'(t_k) = P_k W_k with W_k the world twist (end_construction.hpp,
+// world_twist). The paper's quartic mid formula S2 = (16Pm − (S0 + 4S1 + 4S3 + S4))/6 (Section 6)
+// is the case n = 4 with one pose at t = ½. A degree above the number of constraints leaves free
+// control poses: they minimise Σ|Δ²S_i|² (second differences of the control poses) subject to
+// the constraints.
+//
+// Clamped B-spline of degree d ≥ 3 through N poses with end velocities: N + 2 control poses, the
+// knots of Piegl & Tiller (The NURBS Book, eq. (9.22)), P1 and P_N by Theorem 5.1 with the
+// B-spline end rates, and the remaining ones by a banded solve (O(N d²) time, O(N d) memory).
+//
+// Pose signs: S and −S are the same pose but give different motions (errata.md). The rule
+// SignRule::as_given (default) keeps each pose's sign as it was built, i.e. the sign of
+// cos(γ/2) for a pose (r, a, γ) — this is what reproduces the paper's examples (example 3's mid
+// pose has γ = −32°, cos(γ/2) > 0). SignRule::continuous flips each pose after the first, in
+// order, so that its rotational part has a non-negative 4-dimensional dot product with that of
+// the previous one (the shorter way round).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "g4motion/algebra/pose.hpp"
+#include "g4motion/fitting/end_construction.hpp"
+#include "g4motion/motion/bezier.hpp"
+#include "g4motion/motion/bspline.hpp"
+
+namespace g4motion::fitting {
+
+/// Velocity of the reference point and world angular velocity, both d/dt.
+struct Twist {
+  Vector3<double> velocity = Vector3<double>::Zero();
+  Vector3<double> angular_velocity = Vector3<double>::Zero();
+};
+
+/// A pose to pass through at parameter t, optionally with its velocities.
+struct PoseConstraint {
+  double t = 0;
+  Pose<double> pose;
+  std::optional<Twist> twist;
+};
+
+enum class SignRule { as_given, continuous };
+
+/// Why a set of constraints was refused.
+class ConstraintError : public std::runtime_error {
+ public:
+  enum class Kind {
+    invalid,            ///< malformed input (t not increasing, too few poses, non-finite, ...)
+    degree_too_small,   ///< fewer control poses than constraints
+    infeasible,         ///< |Ω| ≥ 2n/(t1 − t0) at an end for the requested degree
+    unsupported,        ///< e.g. an interior velocity for a B-spline
+    singular,           ///< the linear system for the interior control poses is singular
+  };
+  ConstraintError(Kind kind, const std::string& what, std::optional<std::size_t> index = {},
+                  int suggested_degree = 0)
+      : std::runtime_error(what), kind_(kind), index_(index), suggested_degree_(suggested_degree) {}
+  Kind kind() const { return kind_; }
+  /// The constraint the error is about, if any.
+  std::optional<std::size_t> index() const { return index_; }
+  /// For degree_too_small and infeasible: the smallest degree that works.
+  int suggested_degree() const { return suggested_degree_; }
+
+ private:
+  Kind kind_;
+  std::optional<std::size_t> index_;
+  int suggested_degree_;
+};
+
+struct BezierOptions {
+  std::optional<int> degree;  ///< default: minimal_bezier_degree()
+  Vector3<double> reference_point = Vector3<double>::Zero();  ///< body coordinates
+  EndRoot start_root = EndRoot::positive_cos;
+  EndRoot end_root = EndRoot::positive_cos;
+  /// The solution family of Theorem 5.1 (end_construction.hpp): when set, the scalar and εω
+  /// parts of S̄0S1 (resp. S̄nSn−1) are these instead of the unit root; meets any |Ω|.
+  std::optional<EndFreeParts<double>> start_free;
+  std::optional<EndFreeParts<double>> end_free;
+  SignRule sign_rule = SignRule::as_given;
+};
+
+/// Throws ConstraintError(invalid) unless there are ≥ 2 constraints with strictly increasing
+/// finite t, finite poses with non-zero weight and finite twists.
+void validate_constraints(std::span<const PoseConstraint> constraints);
+
+/// The poses with the sign rule applied (copies).
+std::vector<PoseConstraint> apply_sign_rule(std::span<const PoseConstraint> constraints,
+                                            SignRule rule);
+
+/// The number of control poses the constraints need minus one: (#poses − 1) + #twists.
+int counted_bezier_degree(std::span<const PoseConstraint> constraints);
+
+/// The smallest degree that meets every constraint: counted_bezier_degree() and, at each end
+/// with a twist (unless that end uses the family option), |Ω| < 2n/(t1 − t0).
+int minimal_bezier_degree(std::span<const PoseConstraint> constraints,
+                          const BezierOptions& options = {});
+
+/// The Bézier motion on [t_first, t_last] through every constraint (see the file comment).
+/// Throws ConstraintError.
+BezierMotion<double> interpolate_bezier(std::span<const PoseConstraint> constraints,
+                                        const BezierOptions& options = {});
+
+/// The paper's quartic mid-pose formula (Section 6): S2 = (16Pm − (S0 + 4S1 + 4S3 + S4))/6.
+Pose<double> quartic_mid_control_pose(const Pose<double>& s0, const Pose<double>& s1,
+                                      const Pose<double>& pm, const Pose<double>& s3,
+                                      const Pose<double>& s4);
+
+// ---- clamped B-spline interpolation ---------------------------------------------------------
+
+struct BSplineOptions {
+  /// Degree d ≥ 3; default (unset): the smallest d ≥ 3 for which both ends are feasible.
+  std::optional<int> degree;
+  Vector3<double> reference_point = Vector3<double>::Zero();
+  EndRoot start_root = EndRoot::positive_cos;
+  EndRoot end_root = EndRoot::positive_cos;
+  std::optional<EndFreeParts<double>> start_free;
+  std::optional<EndFreeParts<double>> end_free;
+  SignRule sign_rule = SignRule::as_given;
+};
+
+/// The knots for N data parameters t_0 < ... < t_{N−1} with end derivatives (Piegl & Tiller,
+/// eq. (9.22)): d + 1 copies of t_0 and of t_{N−1}, and interior knots
+/// u_{j+d+1} = (t_j + ... + t_{j+d−1})/d, j = 0..N−d. Needs N ≥ d − 1.
+std::vector<double> bspline_interpolation_knots(std::span<const double> t, int degree);
+
+/// The clamped B-spline of degree d through the poses at the parameters with the end twists:
+/// N + 2 control poses; P1 and P_N by Theorem 5.1 with bspline_end_rates(); the interior ones by
+/// a banded solve without pivoting (the collocation matrix is totally positive). O(N d²) time.
+/// Throws ConstraintError (invalid input, infeasible ends).
+BSplineMotion<double> interpolate_bspline(std::span<const double> t, std::span<const Pose<double>> poses,
+                                          const Twist& start, const Twist& end,
+                                          const BSplineOptions& options = {});
+
+/// The same from constraints: the first and last must carry twists; an interior twist is refused
+/// (ConstraintError::Kind::unsupported) — a B-spline's interior derivative would need extra
+/// knots; use a Bézier motion, which meets interior velocities exactly.
+BSplineMotion<double> interpolate_bspline(std::span<const PoseConstraint> constraints,
+                                          const BSplineOptions& options = {});
+
+// ---- the linear algebra of the interior control poses ---------------------------------------
+
+/// The affine map from the known control poses (S0, Sn, and S1 / Sn−1 where an end has a twist)
+/// and the interior right-hand sides (P_k for a pose, P_k W_k for a twist) to the unknown control
+/// poses: unknown = from_known·known + from_rhs·rhs + null_basis·z, with z ∈ (R^8)^{#null}
+/// free (none when the degree is the counted one). Used by interpolate_bezier() and by the
+/// energy fit (ceres_fit.hpp), where S1 and Sn−1 vary over the Theorem 5.1 family.
+struct BezierLayout {
+  int degree = 0;
+  double t0 = 0, t1 = 1;
+  std::vector<int> known;    ///< control pose indices, ascending
+  std::vector<int> unknown;  ///< the others, ascending
+  Eigen::MatrixXd from_known;
+  Eigen::MatrixXd from_rhs;
+  Eigen::MatrixXd null_basis;
+  std::vector<Pose<double>> rhs;
+  bool start_twist = false, end_twist = false;
+};
+
+/// The layout for constraints (validated, sign rule applied) at a given degree. Throws
+/// ConstraintError(degree_too_small / singular).
+BezierLayout bezier_layout(std::span<const PoseConstraint> constraints, int degree,
+                           const Vector3<double>& reference_point);
+
+/// The control polygon from the layout, the known poses (in layout.known order) and z (one
+/// pose per null-space column).
+std::vector<Pose<double>> assemble_control_poses(const BezierLayout& layout,
+                                                 std::span<const Pose<double>> known,
+                                                 std::span<const Pose<double>> z);
+
+/// The z that minimises Σ|Δ²S_i|² for the given known poses (empty if there is no freedom).
+std::vector<Pose<double>> smoothest_null_coefficients(const BezierLayout& layout,
+                                                      std::span<const Pose<double>> known);
+
+}  // namespace g4motion::fitting
