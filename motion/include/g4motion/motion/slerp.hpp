@@ -1,7 +1,10 @@
 // Slerp motions (Mullineux, Cripps & Cross 2018, Section 3): the de Casteljau tableau of Fig. 1
 // with the multiplicative combination U(ŪV)^u of two poses instead of (1−u)U + uV, on the same
-// n + 1 control poses. pose.hpp's slerp/pow/log/exp do the work; the control poses are used as
-// given (not normalized), so S(1) is a scalar multiple of S_n when S_0 is not unit.
+// n + 1 control poses. pose.hpp's slerp/pow/log/exp do the work. The control poses are first
+// normalized (S_i/√(S̄_i S_i), the same transforms), as the paper suggests ("it is possible to
+// multiply U by a scalar and so normalize it"): every tableau entry is then a unit pose and
+// S(0), S(1) are the normalized end poses. Without it the weights compound through the tableau
+// (S(1) = (ŪU)V at each level) and grow like w^(3^n).
 //
 // Derivatives are exact: the tableau is evaluated on nested forward-mode dual numbers (dual.hpp),
 // Dual<T> for d/dt, Dual<Dual<T>> for d²/dt², Dual<Dual<Dual<T>>> for d³/dt³. No heap in
@@ -85,15 +88,21 @@ class SlerpMotion {
       throw std::invalid_argument("SlerpMotion: at least 2 control poses are required");
     motion_detail::check_degree(static_cast<int>(poses_.size()) - 1, "SlerpMotion");
     if (!(t1_ > t0_)) throw std::invalid_argument("SlerpMotion: the domain needs t1 > t0");
-    for (std::size_t i = 0; i < poses_.size(); ++i)
+    unit_.reserve(poses_.size());
+    for (std::size_t i = 0; i < poses_.size(); ++i) {
       if (!(poses_[i].weight().scalar > T(0)))
         throw std::invalid_argument("SlerpMotion: control pose " + std::to_string(i) +
                                     " has zero weight");
+      unit_.push_back(poses_[i].normalized());
+    }
     inv_length_ = T(1) / (t1_ - t0_);
   }
 
   int degree() const { return static_cast<int>(poses_.size()) - 1; }
+  /// The control poses as given.
   const std::vector<Pose<T>>& control_poses() const { return poses_; }
+  /// The normalized control poses the tableau uses.
+  const std::vector<Pose<T>>& unit_control_poses() const { return unit_; }
   T t0() const { return t0_; }
   T t1() const { return t1_; }
   T local_parameter(const T& t) const { return (t - t0_) * inv_length_; }
@@ -145,19 +154,15 @@ class SlerpMotion {
     return SlerpMotion(std::move(q), t0_, t1_);
   }
 
-  T reference_weight() const {
-    T w(0);
-    for (const auto& p : poses_)
-      if (p.weight().scalar > w) w = p.weight().scalar;
-    return w;
-  }
+  /// 1: the motion is made of unit poses.
+  T reference_weight() const { return T(1); }
 
  private:
   template <class S>
   Pose<S> tableau(const S& u) const {
     const int n = degree();
     motion_detail::PoseBuffer<S> b;
-    for (int i = 0; i <= n; ++i) b[i] = poses_[i].template cast<S>();
+    for (int i = 0; i <= n; ++i) b[i] = unit_[i].template cast<S>();
     for (int r = 1; r <= n; ++r)
       for (int i = 0; i <= n - r; ++i) b[i] = slerp(b[i], b[i + 1], u);
     return b[0];
@@ -173,6 +178,7 @@ class SlerpMotion {
   }
 
   std::vector<Pose<T>> poses_;
+  std::vector<Pose<T>> unit_;
   T t0_, t1_, inv_length_;
 };
 
