@@ -1,0 +1,288 @@
+// g4motion sample (issue 3) and the motion file: values against the library and hand
+// computations, --n spacing, --point, --csv written whole, every malformed field and argument
+// exiting 2 with its name, the degenerate-weight error naming t, writer round trip.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "g4motion/motion/kinematics.hpp"
+#include "motion_file.hpp"
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+using g4motion::Pose;
+using V = g4motion::Vector3<double>;
+
+struct Result {
+  int status;
+  std::string out, err;
+};
+
+Result sample(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int status = g4motion::cli::run_sample(args, out, err);
+  return {status, out.str(), err.str()};
+}
+
+json pose_json(const Pose<double>& p) {
+  json a = json::array();
+  for (int i = 0; i < 8; ++i) a.push_back(p[i]);
+  return a;
+}
+
+class SampleCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("g4motion_sample_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    // A quadratic Bézier motion on [2, 4]: identity, a translation by (2,0,0), a rotation of 1 rad
+    // about z.
+    s0_ = Pose<double>();
+    s1_ = Pose<double>::translation(V(2, 0, 0));
+    s2_ = Pose<double>::rotation(V(0, 0, 1), 1.0);
+    bezier_ = {{"motion", "bezier"},
+               {"degree", 2},
+               {"control_poses", {pose_json(s0_), pose_json(s1_), pose_json(s2_)}},
+               {"domain", {2.0, 4.0}}};
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const json& j, const std::string& name = "motion.json") {
+    const std::string p = (dir_ / name).string();
+    std::ofstream(p) << j.dump();
+    return p;
+  }
+  fs::path dir_;
+  Pose<double> s0_, s1_, s2_;
+  json bezier_;
+};
+
+TEST_F(SampleCommand, JsonValuesMatchHandComputationAndLibrary) {
+  const std::string f = write(bezier_);
+  const Result r = sample({f, "--t", "2,3,4", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json a = json::parse(r.out);
+  ASSERT_EQ(a.size(), 3u);
+  // t = 3 is u = ½: S = ¼ s0 + ½ s1 + ¼ s2 (hand value: scalar ¾ + ¼cos½, εe01 = ½, e12 = ¼ sin½).
+  const json& mid = a[1];
+  EXPECT_EQ(mid["t"], 3.0);
+  EXPECT_NEAR(mid["pose"][0].get<double>(), 0.75 + 0.25 * std::cos(0.5), 1e-15);
+  EXPECT_NEAR(mid["pose"][1].get<double>(), 0.5, 1e-15);
+  EXPECT_NEAR(mid["pose"][4].get<double>(), 0.25 * std::sin(0.5), 1e-15);
+  for (const char* key : {"t", "pose", "position", "velocity", "axis", "angle", "angular_velocity"})
+    EXPECT_TRUE(mid.contains(key)) << key;
+  const g4motion::BezierMotion<double> m({s0_, s1_, s2_}, 2.0, 4.0);
+  const auto k = g4motion::kinematics(m, 3.0);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(mid["position"][i].get<double>(), k.position[i], 1e-14);
+    EXPECT_NEAR(mid["velocity"][i].get<double>(), k.velocity[i], 1e-14);
+    EXPECT_NEAR(mid["angular_velocity"][i].get<double>(), k.angular_velocity_world[i], 1e-14);
+    EXPECT_NEAR(mid["axis"][i].get<double>(), k.axis_angle.axis[i], 1e-14);
+  }
+  // Ends: t = 2 is the identity (axis undefined, angle 0), t = 4 a rotation of 1 rad about z.
+  EXPECT_EQ(a[0]["angle"], 0.0);
+  EXPECT_EQ(a[0]["axis_defined"], false);
+  EXPECT_NEAR(a[2]["angle"].get<double>(), 1.0, 1e-15);
+  EXPECT_NEAR(a[2]["axis"][2].get<double>(), 1.0, 1e-15);
+  // Velocity at t = 2 of the origin: dS/dt = (s1 − s0)·2/(t1 − t0) → v = (2, 0, 0).
+  EXPECT_NEAR(a[0]["velocity"][0].get<double>(), 2.0, 1e-14);
+}
+
+TEST_F(SampleCommand, EquallySpacedPointAndTextOutput) {
+  const std::string f = write(bezier_);
+  const Result r = sample({f, "--n", "5", "--point=1,0,0", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json a = json::parse(r.out);
+  ASSERT_EQ(a.size(), 5u);
+  for (int i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(a[i]["t"].get<double>(), 2.0 + 0.5 * i);
+  // At t = 4 the point (1,0,0) has been rotated 1 rad about z.
+  EXPECT_NEAR(a[4]["position"][0].get<double>(), std::cos(1.0), 1e-14);
+  EXPECT_NEAR(a[4]["position"][1].get<double>(), std::sin(1.0), 1e-14);
+  const Result text = sample({f, "--n", "1"});
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("t = 2"), std::string::npos);
+  EXPECT_NE(text.out.find("angular_velocity"), std::string::npos);
+  // The reference point of the file is used when --point is absent.
+  json withref = bezier_;
+  withref["reference_point"] = {1, 0, 0};
+  const Result r2 = sample({write(withref, "ref.json"), "--t", "4", "--json"});
+  ASSERT_EQ(r2.status, 0) << r2.err;
+  EXPECT_NEAR(json::parse(r2.out)[0]["position"][1].get<double>(), std::sin(1.0), 1e-14);
+}
+
+TEST_F(SampleCommand, CsvIsWrittenWhole) {
+  const std::string f = write(bezier_);
+  const std::string csv = (dir_ / "out.csv").string();
+  const Result r = sample({f, "--n", "11", "--csv", csv});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(csv);
+  std::string line;
+  int lines = 0;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("t,pose_1,", 0), 0u);
+  while (std::getline(in, line)) {
+    ++lines;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 22);
+    EXPECT_EQ(line.find("nan"), std::string::npos);
+  }
+  EXPECT_EQ(lines, 11);
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "temporary file left: " << e.path();
+  // A directory that does not exist: I/O error, status 1, nothing written.
+  EXPECT_EQ(sample({f, "--n", "2", "--csv", (dir_ / "no/such/dir/x.csv").string()}).status, 1);
+}
+
+TEST_F(SampleCommand, BSplineAndSlerpFiles) {
+  const json bs = {{"motion", "bspline"},
+                   {"degree", 2},
+                   {"control_poses", {pose_json(s0_), pose_json(s1_), pose_json(s2_), pose_json(s1_)}},
+                   {"knots", {0, 0, 0, 0.5, 1, 1, 1}}};
+  const Result r = sample({write(bs, "bs.json"), "--t", "0,0.25,1", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NEAR(json::parse(r.out)[2]["position"][0].get<double>(), 2.0, 1e-14);  // clamped: ends at s1
+  json sl = bezier_;
+  sl["motion"] = "slerp";
+  const Result s = sample({write(sl, "sl.json"), "--t", "2,4", "--json"});
+  ASSERT_EQ(s.status, 0) << s.err;
+  EXPECT_NEAR(json::parse(s.out)[1]["angle"].get<double>(), 1.0, 1e-14);
+}
+
+TEST_F(SampleCommand, MalformedFilesExit2NamingTheField) {
+  struct Case {
+    const char* pointer;
+    json file;
+  };
+  std::vector<Case> cases;
+  auto with = [&](const char* key, json v) {
+    json j = bezier_;
+    j[key] = std::move(v);
+    return j;
+  };
+  json no_motion = bezier_;
+  no_motion.erase("motion");
+  cases.push_back({"/motion", no_motion});
+  cases.push_back({"/motion", with("motion", "nurbs")});
+  cases.push_back({"/degree", with("degree", 2.5)});
+  cases.push_back({"/degree", with("degree", 0)});
+  cases.push_back({"/degree", with("degree", 40)});
+  cases.push_back({"/control_poses", with("degree", 3)});
+  cases.push_back({"/control_poses", with("control_poses", "x")});
+  json bad_coef = bezier_;
+  bad_coef["control_poses"][1][3] = "a";
+  cases.push_back({"/control_poses/1/3", bad_coef});
+  json short_pose = bezier_;
+  short_pose["control_poses"][2] = {1, 0, 0};
+  cases.push_back({"/control_poses/2", short_pose});
+  cases.push_back({"/knots", with("knots", json::array({0, 1}))});
+  cases.push_back({"/domain", with("domain", {1, 1})});
+  cases.push_back({"/domain", with("domain", {1})});
+  cases.push_back({"/reference_point/1", with("reference_point", {1, "y", 2})});
+  cases.push_back({"/colour", with("colour", "red")});
+  json bs = {{"motion", "bspline"},
+             {"degree", 2},
+             {"control_poses", {pose_json(s0_), pose_json(s1_), pose_json(s2_)}},
+             {"knots", {0, 0, 0, 1, 1, 1, 2}}};
+  cases.push_back({"/knots", bs});
+  bs["knots"] = {0, 0, 1, 0.5, 1, 1};
+  cases.push_back({"/knots/3", bs});
+  json sl = with("motion", "slerp");
+  sl["control_poses"][1] = {0, 1, 0, 0, 0, 0, 0, 0};
+  cases.push_back({"/control_poses/1", sl});
+  for (const auto& c : cases) {
+    const Result r = sample({write(c.file), "--n", "3"});
+    EXPECT_EQ(r.status, 2) << c.pointer << ": " << r.err;
+    EXPECT_NE(r.err.find(std::string(c.pointer) + ":"), std::string::npos) << c.pointer << " not in: " << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+  // Not JSON at all.
+  std::ofstream(dir_ / "broken.json") << "{\"motion\": ";
+  EXPECT_EQ(sample({(dir_ / "broken.json").string(), "--n", "3"}).status, 2);
+  // Missing file: I/O error.
+  EXPECT_EQ(sample({(dir_ / "missing.json").string(), "--n", "3"}).status, 1);
+}
+
+TEST_F(SampleCommand, MalformedArgumentsExit2NamingTheArgument) {
+  const std::string f = write(bezier_);
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{f}, "--t and --n"},
+      {{f, "--t", "2", "--n", "3"}, "--t and --n"},
+      {{f, "--n", "0"}, "--n"},
+      {{f, "--n", "3x"}, "--n"},
+      {{f, "--n"}, "--n"},
+      {{f, "--t", "2,abc"}, "--t (item 2)"},
+      {{f, "--t", "2,,3"}, "--t (item 2)"},
+      {{f, "--t", "1.5"}, "outside the domain"},
+      {{f, "--t", "nan"}, "--t"},
+      {{f, "--t", "2", "--point", "1,2"}, "--point"},
+      {{f, "--t", "2", "--json", "--csv", "x.csv"}, "--json and --csv"},
+      {{f, "--t", "2", "--frobnicate"}, "--frobnicate"},
+      {{"--t", "2"}, "MOTION.json"},
+      {{f, f, "--t", "2"}, "unexpected argument"},
+  };
+  for (const auto& [args, name] : cases) {
+    const Result r = sample(args);
+    EXPECT_EQ(r.status, 2) << name << ": " << r.err;
+    EXPECT_NE(r.err.find(name), std::string::npos) << name << " not in: " << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+  EXPECT_EQ(sample({"--help"}).status, 0);
+}
+
+TEST_F(SampleCommand, DegenerateWeightIsAnErrorNamingT) {
+  // S and −S: the additive motion passes through 0 at t = ½.
+  const Pose<double> s = Pose<double>::from_position_axis_angle(V(1, 2, 3), V(0, 1, 0), 0.8);
+  const json j = {{"motion", "bezier"}, {"degree", 1}, {"control_poses", {pose_json(s), pose_json(-s)}}};
+  const std::string f = write(j);
+  const Result r = sample({f, "--n", "3", "--json"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("t = 0.5"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(sample({f, "--t", "0,0.25", "--json"}).status, 0);
+}
+
+TEST(MotionFile, WriterRoundTrip) {
+  using namespace g4motion::cli;
+  MotionFile m;
+  m.kind = "bspline";
+  m.degree = 2;
+  m.control_poses = {Pose<double>(), Pose<double>::translation(V(1, 2, 3)), Pose<double>::rotation(V(1, 0, 0), 0.3),
+                     Pose<double>(0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8)};
+  m.knots = {0, 0, 0, 0.3, 2, 2, 2};
+  m.t0 = 0;
+  m.t1 = 2;
+  m.reference_point = V(0.5, -1, 1.0 / 3.0);
+  const MotionFile back = parse_motion_file(json::parse(to_json(m).dump()));
+  EXPECT_EQ(back.kind, m.kind);
+  EXPECT_EQ(back.degree, m.degree);
+  EXPECT_EQ(back.knots, m.knots);
+  EXPECT_EQ(back.t0, 0.0);
+  EXPECT_EQ(back.t1, 2.0);
+  EXPECT_EQ(back.reference_point, m.reference_point);  // bit-exact doubles
+  ASSERT_EQ(back.control_poses.size(), 4u);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(back.control_poses[i], m.control_poses[i]);
+  const auto dir = fs::temp_directory_path() / ("g4motion_mf_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  write_motion_file((dir / "m.json").string(), m);
+  EXPECT_EQ(read_motion_file((dir / "m.json").string()).knots, m.knots);
+  EXPECT_THROW(write_motion_file((dir / "nope/m.json").string(), m), MotionFileIoError);
+  fs::remove_all(dir);
+  try {
+    parse_motion_file(json{{"motion", "bezier"}, {"degree", 1}, {"control_poses", {{1, 0, 0, 0, 0, 0, 0, 0}, {1}}}});
+    FAIL();
+  } catch (const MotionFileError& e) {
+    EXPECT_EQ(e.pointer(), "/control_poses/1");
+  }
+}
+
+}  // namespace
