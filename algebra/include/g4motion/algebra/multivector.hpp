@@ -308,14 +308,11 @@ class Multivector {
     return t;
   }
   static constexpr std::array<int, kBladeCount * kBladeCount> kSign = make_sign_table();
-  static constexpr std::array<T, kBladeCount * kBladeCount> make_sign_table_t()
-    requires std::is_trivially_copyable_v<T>
-  {
+  static constexpr std::array<T, kBladeCount * kBladeCount> make_sign_table_t() {
     std::array<T, kBladeCount * kBladeCount> t{};
     for (std::size_t i = 0; i < t.size(); ++i) t[i] = T(kSign[i]);
     return t;
   }
-  static constexpr std::array<T, kBladeCount * kBladeCount> kSignT = make_sign_table_t();
   static constexpr int kFastSpan = 8;
 
   // Dense accumulation for exact trivially-copyable coefficients: row k of `acc` (stride
@@ -342,6 +339,7 @@ class Multivector {
       bdata[q] = y.c_.data();
       mono = mono && bsize[q] == 1;
     }
+    static constexpr std::array<T, kBladeCount * kBladeCount> kSignT = make_sign_table_t();
     std::array<T, kBladeCount * kFastSpan> acc{};
     unsigned touched = 0;
     for (int u = 0; u < na; ++u) {
