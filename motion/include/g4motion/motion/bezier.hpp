@@ -35,31 +35,24 @@ namespace motion_detail {
 /// u > ½, so the ratio stays at most 1 in [0, 1]); `scaled` says whether the b[i] already carry
 /// the factors C(m,i).
 template <class T>
-Pose<T> bernstein_sum(const Pose<T>* b, int m, const T& u, bool scaled) {
+Coeffs<T> bernstein_sum(const Coeffs<T>* b, int m, const T& u, bool scaled) {
   const T v = T(1) - u;
-  Pose<T> acc;
+  Coeffs<T> acc;
   T power(1);
-  if (u <= T(0.5)) {
-    const T s = u / v;
-    acc = b[m];
-    double c = 1.0;  // C(m, i), running downward from i = m
-    for (int i = m - 1; i >= 0; --i) {
-      c = c * static_cast<double>(i + 1) / static_cast<double>(m - i);
-      acc = acc * s + (scaled ? b[i] : b[i] * T(c));
-      power = power * v;
-    }
-    if (m == 0) return acc;
-    return acc * power;
+  const bool low = u <= T(0.5);
+  const T s = low ? T(u / v) : T(v / u);
+  acc = low ? b[m] : b[0];
+  double c = 1.0;  // C(m, i), running down from i = m (low) or up from i = 0
+  for (int step = 1; step <= m; ++step) {
+    const int i = low ? m - step : step;
+    c = low ? c * static_cast<double>(i + 1) / static_cast<double>(m - i)
+            : c * static_cast<double>(m - i + 1) / static_cast<double>(i);
+    const T ci = scaled ? T(1) : T(c);
+    for (int k = 0; k < 8; ++k) acc[k] = acc[k] * s + ci * b[i][k];
+    power = power * (low ? v : u);
   }
-  const T s = v / u;
-  acc = b[0];
-  double c = 1.0;  // C(m, i), running upward from i = 0
-  for (int i = 1; i <= m; ++i) {
-    c = c * static_cast<double>(m - i + 1) / static_cast<double>(i);
-    acc = acc * s + (scaled ? b[i] : b[i] * T(c));
-    power = power * u;
-  }
-  return acc * power;
+  for (int k = 0; k < 8; ++k) acc[k] = acc[k] * power;
+  return acc;
 }
 
 }  // namespace motion_detail
@@ -80,7 +73,7 @@ class BezierMotion {
     inv_length_ = T(1) / (t1_ - t0_);
     const int n = degree();
     scaled_.reserve(poses_.size());
-    for (int i = 0; i <= n; ++i) scaled_.push_back(poses_[i] * T(binomial(n, i)));
+    for (int i = 0; i <= n; ++i) scaled_.push_back((poses_[i] * T(binomial(n, i))).coefficients());
   }
 
   int degree() const { return static_cast<int>(poses_.size()) - 1; }
@@ -92,7 +85,7 @@ class BezierMotion {
 
   /// S(t) as the Bernstein sum of eqs. (5)–(6) (Horner's rule in u/(1−u)). No heap.
   Pose<T> evaluate(const T& t) const {
-    return motion_detail::bernstein_sum(scaled_.data(), degree(), local_parameter(t), true);
+    return Pose<T>(motion_detail::bernstein_sum(scaled_.data(), degree(), local_parameter(t), true));
   }
   Pose<T> operator()(const T& t) const { return evaluate(t); }
 
@@ -100,12 +93,12 @@ class BezierMotion {
   Pose<T> evaluate_de_casteljau(const T& t) const {
     const T u = local_parameter(t);
     const T v = T(1) - u;
-    motion_detail::PoseBuffer<T> b;
+    motion_detail::CoeffBuffer<T> b;
     const int n = degree();
-    for (int i = 0; i <= n; ++i) b[i] = poses_[i];
+    for (int i = 0; i <= n; ++i) b[i] = poses_[i].coefficients();
     for (int r = 1; r <= n; ++r)
-      for (int i = 0; i <= n - r; ++i) b[i] = b[i] * v + b[i + 1] * u;
-    return b[0];
+      for (int i = 0; i <= n - r; ++i) b[i] = motion_detail::combine(v, b[i], u, b[i + 1]);
+    return Pose<T>(b[0]);
   }
 
   /// d^k S/dt^k (k ≥ 0, with respect to t on [t0, t1]) through the hodograph:
@@ -115,14 +108,14 @@ class BezierMotion {
     if (order == 0) return evaluate(t);
     const int n = degree();
     if (order > n) return Pose<T>::zero();
-    motion_detail::PoseBuffer<T> b;
-    for (int i = 0; i <= n; ++i) b[i] = poses_[i];
+    motion_detail::CoeffBuffer<T> b;
+    for (int i = 0; i <= n; ++i) b[i] = poses_[i].coefficients();
     T factor(1);
     for (int r = 1; r <= order; ++r) {
-      for (int i = 0; i <= n - r; ++i) b[i] = b[i + 1] - b[i];
+      for (int i = 0; i <= n - r; ++i) b[i] = motion_detail::combine(T(1), b[i + 1], T(-1), b[i]);
       factor = factor * T(n - r + 1) * inv_length_;
     }
-    return motion_detail::bernstein_sum(b.data(), n - order, local_parameter(t), false) * factor;
+    return Pose<T>(motion_detail::bernstein_sum(b.data(), n - order, local_parameter(t), false)) * factor;
   }
 
   /// S, S' and S'' at t.
@@ -137,6 +130,11 @@ class BezierMotion {
     for (std::size_t i = 0; i < ts.size(); ++i) out[i] = evaluate(ts[i]);
   }
   /// out.size() samples equally spaced over [t0, t1], both ends included (one sample: t0).
+  /// For degree ≤ kTaylorSamplingMaxDegree the motion is first rewritten as its Taylor polynomial
+  /// about the mid-parameter, S = Σ_k c_k (u − ½)^k with c_k = S^{(k)}(½)/k! (exact, |u − ½| ≤ ½,
+  /// so the rounding stays within a few ulps of the Bernstein sum's), and each sample costs one
+  /// Horner pass; above it, the Bernstein sum is used per sample. No heap.
+  static constexpr int kTaylorSamplingMaxDegree = 12;
   void sample_uniform(std::span<Pose<T>> out) const {
     const std::size_t m = out.size();
     if (m == 0) return;
@@ -146,9 +144,27 @@ class BezierMotion {
     }
     const int n = degree();
     const T step = T(1) / T(static_cast<double>(m - 1));
+    if (n > kTaylorSamplingMaxDegree) {
+      for (std::size_t i = 0; i < m; ++i) {
+        const T u = (i + 1 == m) ? T(1) : T(static_cast<double>(i)) * step;
+        out[i] = Pose<T>(motion_detail::bernstein_sum(scaled_.data(), n, u, true));
+      }
+      return;
+    }
+    // c_k = (t1 − t0)^k S^{(k)}(t_mid)/k!  (derivatives with respect to u).
+    motion_detail::CoeffBuffer<T> c;
+    const T mid = t0_ + (t1_ - t0_) * T(0.5);
+    T scale(1);
+    for (int k = 0; k <= n; ++k) {
+      c[k] = (derivative(mid, k) * scale).coefficients();
+      scale = scale * (t1_ - t0_) / T(k + 1);
+    }
     for (std::size_t i = 0; i < m; ++i) {
-      const T u = (i + 1 == m) ? T(1) : T(static_cast<double>(i)) * step;
-      out[i] = motion_detail::bernstein_sum(scaled_.data(), n, u, true);
+      const T w = ((i + 1 == m) ? T(1) : T(static_cast<double>(i)) * step) - T(0.5);
+      motion_detail::Coeffs<T> acc = c[n];
+      for (int k = n - 1; k >= 0; --k)
+        for (int j = 0; j < 8; ++j) acc[j] = acc[j] * w + c[k][j];
+      out[i] = Pose<T>(acc);
     }
   }
 
@@ -208,7 +224,7 @@ class BezierMotion {
 
  private:
   std::vector<Pose<T>> poses_;
-  std::vector<Pose<T>> scaled_;  // C(n,i) S_i, for the Horner evaluation
+  std::vector<motion_detail::Coeffs<T>> scaled_;  // C(n,i) S_i, for the Horner evaluation
   T t0_, t1_, inv_length_;
 };
 

@@ -193,15 +193,15 @@ class BSplineMotion {
   Pose<T> evaluate(const T& t) const {
     const int k = span(t);
     const int d = degree_;
-    motion_detail::PoseBuffer<T> b;
-    for (int j = 0; j <= d; ++j) b[j] = poses_[j + k - d];
+    motion_detail::CoeffBuffer<T> b;
+    for (int j = 0; j <= d; ++j) b[j] = poses_[j + k - d].coefficients();
     for (int r = 1; r <= d; ++r)
       for (int j = d; j >= r; --j) {
         const T& lo = knots_[j + k - d];
         const T alpha = (t - lo) / (knots_[j + 1 + k - r] - lo);
-        b[j] = b[j - 1] * (T(1) - alpha) + b[j] * alpha;
+        b[j] = motion_detail::combine(T(1) - alpha, b[j - 1], alpha, b[j]);
       }
-    return b[d];
+    return Pose<T>(b[d]);
   }
   Pose<T> operator()(const T& t) const { return evaluate(t); }
 

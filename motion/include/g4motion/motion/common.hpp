@@ -51,5 +51,20 @@ inline void check_order(int order, const char* who) {
 template <class T>
 using PoseBuffer = std::array<Pose<T>, kMaxDegree + 1>;
 
+/// The 8 coefficients of a pose as a plain array, and stack storage for kMaxDegree + 1 of them:
+/// for double this is left uninitialized (no cost for the unused capacity), unlike PoseBuffer.
+template <class T>
+using Coeffs = std::array<T, 8>;
+template <class T>
+using CoeffBuffer = std::array<Coeffs<T>, kMaxDegree + 1>;
+
+/// a·x + b·y, coefficient-wise.
+template <class T>
+inline Coeffs<T> combine(const T& a, const Coeffs<T>& x, const T& b, const Coeffs<T>& y) {
+  Coeffs<T> r;
+  for (int k = 0; k < 8; ++k) r[k] = a * x[k] + b * y[k];
+  return r;
+}
+
 }  // namespace motion_detail
 }  // namespace g4motion
