@@ -7,6 +7,10 @@
 
 #include <Eigen/Geometry>
 
+#include <boost/multiprecision/cpp_int.hpp>
+
+#include "g4motion/algebra/exact_pose.hpp"
+#include "g4motion/algebra/multivector.hpp"
 #include "g4motion/algebra/pose.hpp"
 
 namespace {
@@ -66,6 +70,50 @@ void pose_product_eigen(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(pose_product_eigen)->Name("pose_product/eigen_isometry3d");
+
+// The same pose products in the exact layer: full 16-blade multivectors with Laurent-series
+// coefficients (which keep the ε² terms the fast product drops).
+void pose_product_exact_double(benchmark::State& state) {
+  const auto pa = random_poses(1), pb = random_poses(2);
+  std::vector<g4motion::Multivector<double>> a, b;
+  for (std::size_t k = 0; k < kPool; ++k) {
+    a.push_back(g4motion::to_multivector(pa[k]));
+    b.push_back(g4motion::to_multivector(pb[k]));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    g4motion::Multivector<double> c = a[i] * b[i];
+    benchmark::DoNotOptimize(c);
+    i = (i + 1) & (kPool - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(pose_product_exact_double)->Name("pose_product/exact_laurent_double");
+
+void pose_product_exact_rational(benchmark::State& state) {
+  using Q = boost::multiprecision::cpp_rational;
+  // Random rational poses: rational rotors (Pythagorean half-angle cosines) and translations.
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> small(-9, 9), positive(1, 9);
+  constexpr std::size_t kRationalPool = 64;
+  std::vector<g4motion::Multivector<Q>> a, b;
+  for (std::size_t k = 0; k < 2 * kRationalPool; ++k) {
+    const Q m(positive(rng)), n(positive(rng));
+    const Q c = (m * m - n * n) / (m * m + n * n), sn = 2 * m * n / (m * m + n * n);
+    const Pose<Q> rot(c, Q(0), Q(0), Q(0), sn, Q(0), Q(0), Q(0));
+    const Pose<Q> tr(Q(1), Q(small(rng), 2), Q(small(rng), 3), Q(small(rng), 5), Q(0), Q(0),
+                     Q(0), Q(0));
+    (k % 2 ? a : b).push_back(g4motion::to_multivector(rot * tr));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    g4motion::Multivector<Q> c = a[i] * b[i];
+    benchmark::DoNotOptimize(c);
+    i = (i + 1) % kRationalPool;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(pose_product_exact_rational)->Name("pose_product/exact_laurent_rational");
 
 void point_transform_batch_g4motion(benchmark::State& state) {
   const auto poses = random_poses(3);
