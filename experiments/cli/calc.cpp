@@ -46,6 +46,8 @@ constexpr std::int64_t kMaxExponent = 4096;
 constexpr std::int64_t kMaxProductWork = std::int64_t{1} << 22;
 constexpr std::int64_t kMaxBits = std::int64_t{1} << 18;
 constexpr std::int64_t kMaxPower = std::int64_t{1} << 20;
+/// A power x^k is refused at once if k times the span of powers of ε in x exceeds this.
+constexpr std::int64_t kMaxPowerSpan = 1024;
 
 constexpr std::string_view kHelp =
     "usage: g4motion calc [--float] [--json] [--] EXPR\n"
@@ -307,6 +309,20 @@ class Evaluator {
     }
     return s;
   }
+  // max power - min power of ε over all known terms of x (0 if there are none).
+  static std::int64_t epsilon_span(const MV& x) {
+    std::int64_t lo = 0, hi = 0;
+    bool any = false;
+    for (int m = 0; m < kBladeCount; ++m) {
+      for (const auto& term : x[m].terms()) {
+        const std::int64_t p = term.first;
+        lo = any ? std::min(lo, p) : p;
+        hi = any ? std::max(hi, p) : p;
+        any = true;
+      }
+    }
+    return hi - lo;
+  }
   static void check_product_size(const MV& a, const MV& b, std::size_t pos) {
     const Size sa = size_of(a), sb = size_of(b);
     const std::int64_t work = (sa.terms * (1 + sa.bits / 64)) * (sb.terms * (1 + sb.bits / 64));
@@ -328,9 +344,9 @@ class Evaluator {
   // The scalar coefficient of x, or an error at pos if x has a (possibly) non-zero other blade.
   static L as_scalar(const MV& x, std::size_t pos, const std::string& what) {
     for (int m = 1; m < kBladeCount; ++m) {
-      if (!x[m].terms().empty()) {
+      if (!x[m].is_exact_zero()) {  // an unknown O(ε^N) component counts as one, too
         throw EvalError(pos, what + " must be a scalar, but it has a " + blade_key(m) +
-                                 " component");
+                                 " component (" + x[m].to_string() + ")");
       }
     }
     return x[0];
@@ -403,6 +419,16 @@ class Evaluator {
     if (k > kMaxExponent) {
       throw EvalError(n.children[1].pos, "exponent " + std::to_string(k) + " exceeds the limit " +
                                              std::to_string(kMaxExponent));
+    }
+    // Reject at once what the size guards of the products would stop only after a long while:
+    // the result's span of powers of ε is up to k times the base's, its coefficients up to k
+    // times as long.
+    const Size sb = size_of(base);
+    const std::int64_t span = epsilon_span(base);
+    if (k > 1 && (span * k > kMaxPowerSpan || sb.bits * k > kMaxBits)) {
+      throw EvalError(n.pos, "result too large to compute (the power would span more than " +
+                                 std::to_string(kMaxPowerSpan) + " powers of \xCE\xB5 or need "
+                                 "coefficients of more than " + std::to_string(kMaxBits) + " bits)");
     }
     MV result = from_scalar(L(T(1)));
     MV square = base;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <boost/multiprecision/cpp_int.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -254,6 +255,9 @@ TEST(CalcEval, SpecExampleAndOperators) {
   EXPECT_EQ(value("e1^4096"), J(R"({"1": {"0": "1"}})"));
   EXPECT_EQ(value("eps^4096"), J(R"({"1": {"4096": "1"}})"));
   EXPECT_EQ(value("e0^(2*2)"), J(R"({"1": {"-2": "1"}})"));
+  // (e1 + e2)^2 = 2, so (e1 + e2)^4096 = 2^2048 (computed here with cpp_int).
+  const std::string two_2048 = (boost::multiprecision::cpp_int(1) << 2048).str();
+  EXPECT_EQ(value("(e1 + e2)^4096"), (json{{"1", {{"0", two_2048}}}}));
   EXPECT_EQ(value("2^(3 - 1)"), J(R"({"1": {"0": "4"}})"));
 }
 
@@ -383,6 +387,11 @@ TEST(CalcEval, FloatMode) {
                             .get<std::string>()),
               0.96, 1e-15);
   EXPECT_EQ(calc({"--float", "1/0"}).code, 2);
+  EXPECT_EQ(calc({"--float", "1" + std::string(400, '0')}).code, 2);  // beyond double
+  EXPECT_EQ(calc({"--float", "e1^0.5"}).code, 2);
+  const CalcRun series = calc({"--float", "--json", "1/(1 + eps)"});
+  EXPECT_EQ(series.code, 0);
+  EXPECT_EQ(json::parse(series.out)["1"].size(), 8u);
 }
 
 TEST(CalcEval, TextOutput) {
@@ -428,6 +437,9 @@ TEST(CalcErrors, EvaluationErrors) {
       {"e1^eps", "integer", nullptr},
       {"e1^e1", "scalar", nullptr},
       {"e1^4097", "4096", nullptr},
+      {"e1^(1/(1 + eps))", "exact integer", nullptr},
+      {"e1^(2*2^70)", "out of range", nullptr},
+      {"1/(1 + e1/(1 + eps) - e1/(1 + eps))", "scalar", nullptr},  // an O(eps^8) e1 part
       {"2^(2^40)", "4096", nullptr},
       {"limit(e0*e0)", "negative powers", "  limit(e0*e0)\n  ^\n"},
       {"limit(e1/eps + 1)", "negative powers", nullptr},
