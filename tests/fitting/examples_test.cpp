@@ -260,3 +260,27 @@ TEST(Interpolation, BSplineThroughPosesWithEndVelocities) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Interpolation, SolutionFamilyMeetsLargeOmega) {
+  // |Ω0| = 8 ≥ 2n = 6 at degree 3: no unit S1; the family option meets the constraints anyway.
+  const Pose<double> a = Pose<double>::from_position_axis_angle(V3(0, 0, 0), V3(0, 0, 1), 0.0);
+  const Pose<double> b = Pose<double>::from_position_axis_angle(V3(3, 1, 0), V3(1, 0, 0), 1.0);
+  std::vector<PoseConstraint> c{{0.0, a, Twist{V3(1, 2, 0), V3(0, 0, 8)}}, {1.0, b, Twist{V3(0, 1, 1), V3(1, 0, 0)}}};
+  BezierOptions opt;
+  opt.degree = 3;
+  EXPECT_THROW(interpolate_bezier(c, opt), ConstraintError);
+  opt.start_free = scaled_unit_free_parts(V3(1, 2, 0), V3(0, 0, 8), bezier_end_rate(3, 0, 1));
+  const BezierMotion<double> m = interpolate_bezier(c, opt);
+  const Pose<double> s = m.evaluate(0.0), ds = m.derivative(0.0, 1);
+  EXPECT_LT((point_velocity(s, ds, V3(0, 0, 0)) - V3(1, 2, 0)).norm(), 1e-13);
+  EXPECT_LT((angular_velocity_world(s, ds) - V3(0, 0, 8)).norm(), 1e-13);
+  const Pose<double> e = m.evaluate(1.0), de = m.derivative(1.0, 1);
+  EXPECT_LT((angular_velocity_world(e, de) - V3(1, 0, 0)).norm(), 1e-13);
+  // The weight stays positive along the motion (a usable rational motion).
+  for (int i = 0; i <= 100; ++i) EXPECT_GT(m.evaluate(i / 100.0).weight().scalar, 0.1);
+  EXPECT_EQ(minimal_bezier_degree(c, opt), 3);
+}
+
+}  // namespace
