@@ -62,7 +62,7 @@ void bspline_basis(int degree, std::span<const T> knots, int span, const T& u, i
   motion_detail::check_order(max_derivative, "bspline_basis");
   if (out.size() < static_cast<std::size_t>((max_derivative + 1) * (p + 1)))
     throw std::invalid_argument("bspline_basis: the output holds fewer than (max_derivative+1)(degree+1) values");
-  if (span < p || span + p + 1 > static_cast<int>(knots.size()) + 0 || span + 1 >= static_cast<int>(knots.size()))
+  if (span < p || span + p >= static_cast<int>(knots.size()))
     throw std::invalid_argument("bspline_basis: span index out of range");
   constexpr int C = kMaxDegree + 1;
   T ndu[C][C];

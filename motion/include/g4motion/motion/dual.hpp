@@ -93,8 +93,7 @@ auto value_of(const Dual<T>& x) {
 }  // namespace g4motion
 
 template <class T>
-class std::numeric_limits<g4motion::Dual<T>> : public std::numeric_limits<T> {
- public:
+struct std::numeric_limits<g4motion::Dual<T>> : public std::numeric_limits<T> {
   static g4motion::Dual<T> epsilon() { return g4motion::Dual<T>(std::numeric_limits<T>::epsilon()); }
   static g4motion::Dual<T> min() { return g4motion::Dual<T>(std::numeric_limits<T>::min()); }
   static g4motion::Dual<T> max() { return g4motion::Dual<T>(std::numeric_limits<T>::max()); }
