@@ -388,8 +388,12 @@ BSplineMotion<double> interpolate_bspline(std::span<const double> t, std::span<c
     std::vector<double> basis(static_cast<std::size_t>(d + 1));
     std::vector<int> spans(nu);
     std::size_t kl = 0, ku = 0;
+    // The parameters increase, so the spans do: advance one pointer (find_span's convention
+    // knots[s] ≤ u < knots[s+1], d ≤ s ≤ m − 1) instead of a binary search per row.
+    const int last_span = static_cast<int>(m) - 1;
+    int s = d;
     for (std::size_t k = 1; k + 1 < n_data; ++k) {
-      const int s = find_span(d, kspan, t[k]);
+      while (s < last_span && !(t[k] < knots[static_cast<std::size_t>(s + 1)])) ++s;
       spans[k - 1] = s;
       const long lo = static_cast<long>(s - d) - 2 - static_cast<long>(k - 1);
       const long hi = static_cast<long>(s) - 2 - static_cast<long>(k - 1);
