@@ -6,10 +6,12 @@
 // coefficient is kept to kDivisionTerms powers of ε past its valuation and carries its O(ε^N)
 // bound (printed in text output; under --json, which has no field for it, a note goes to stderr).
 #include <algorithm>
+#include <boost/multiprecision/cpp_int.hpp>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -18,9 +20,6 @@
 #include <system_error>
 #include <utility>
 #include <vector>
-
-#include <boost/multiprecision/cpp_int.hpp>
-#include <nlohmann/json.hpp>
 
 #include "calc_parser.hpp"
 #include "commands.hpp"
@@ -51,7 +50,8 @@ constexpr std::int64_t kMaxPowerSpan = 1024;
 
 constexpr std::string_view kHelp =
     "usage: g4motion calc [--float] [--json] [--] EXPR\n"
-    "Evaluate exact expressions in the geometric algebra G4 (e0^2 = 1/eps, e1^2 = e2^2 = e3^2 = 1)\n"
+    "Evaluate exact expressions in the geometric algebra G4 (e0^2 = 1/eps, e1^2 = e2^2 = e3^2 = "
+    "1)\n"
     "whose coefficients are Laurent series in eps. Statements are separated by ';', 'name = expr'\n"
     "assigns, and the value of the last statement is printed.\n"
     "\n"
@@ -235,7 +235,8 @@ class Evaluator {
     switch (n.kind) {
       case NodeKind::Number:
         return guarded(n.pos, [&] { return from_scalar(L(parse_literal<T>(n.text))); });
-      case NodeKind::Name: return name(n);
+      case NodeKind::Name:
+        return name(n);
       case NodeKind::Negate: {
         const MV x = eval(n.children[0]);
         return guarded(n.pos, [&] { return -x; });
@@ -256,8 +257,10 @@ class Evaluator {
         }
         return acc;
       }
-      case NodeKind::Power: return power(n);
-      case NodeKind::Call: return call(n);
+      case NodeKind::Power:
+        return power(n);
+      case NodeKind::Call:
+        return call(n);
     }
     throw EvalError(n.pos, "internal error: unknown node");
   }
@@ -328,8 +331,10 @@ class Evaluator {
     const std::int64_t work = (sa.terms * (1 + sa.bits / 64)) * (sb.terms * (1 + sb.bits / 64));
     if (work > kMaxProductWork || sa.bits + sb.bits > kMaxBits || sa.power + sb.power > kMaxPower) {
       throw EvalError(pos, "result too large to compute (the limits are about " +
-                               std::to_string(kMaxProductWork) + " coefficient-limb products "
-                               "per product, " + std::to_string(kMaxBits) +
+                               std::to_string(kMaxProductWork) +
+                               " coefficient-limb products "
+                               "per product, " +
+                               std::to_string(kMaxBits) +
                                "-bit coefficients and powers of \xCE\xB5 up to \xC2\xB1" +
                                std::to_string(kMaxPower) + ")");
     }
@@ -358,14 +363,15 @@ class Evaluator {
                                  const std::string& range) {
     const L c = as_scalar(x, pos, what);
     if (!c.is_exact()) {
-      throw EvalError(pos, what + " must be an exact integer, not a series known up to O(\xCE\xB5^" +
+      throw EvalError(pos, what +
+                               " must be an exact integer, not a series known up to O(\xCE\xB5^" +
                                std::to_string(c.precision()) + ")");
     }
     const auto terms = c.terms();
     if (terms.empty()) return 0;
     if (terms.size() != 1 || terms[0].first != 0) {
-      throw EvalError(pos, what + " must be an integer, not a series in \xCE\xB5 (" +
-                               c.to_string() + ")");
+      throw EvalError(
+          pos, what + " must be an integer, not a series in \xCE\xB5 (" + c.to_string() + ")");
     }
     const T& v = terms[0].second;
     std::string text = coefficient_string(v);
@@ -380,7 +386,8 @@ class Evaluator {
     const auto terms = d.terms();
     if (terms.empty()) {
       if (d.is_exact()) throw EvalError(pos, "division by zero");
-      throw EvalError(pos, "division by a series with no known leading term (" + d.to_string() + ")");
+      throw EvalError(pos,
+                      "division by a series with no known leading term (" + d.to_string() + ")");
     }
     if (d.is_exact() && terms.size() == 1) {  // c ε^k: exact
       const auto& [k, c] = terms[0];
@@ -427,8 +434,10 @@ class Evaluator {
     const std::int64_t span = epsilon_span(base);
     if (k > 1 && (span * k > kMaxPowerSpan || sb.bits * k > kMaxBits)) {
       throw EvalError(n.pos, "result too large to compute (the power would span more than " +
-                                 std::to_string(kMaxPowerSpan) + " powers of \xCE\xB5 or need "
-                                 "coefficients of more than " + std::to_string(kMaxBits) + " bits)");
+                                 std::to_string(kMaxPowerSpan) +
+                                 " powers of \xCE\xB5 or need "
+                                 "coefficients of more than " +
+                                 std::to_string(kMaxBits) + " bits)");
     }
     MV result = from_scalar(L(T(1)));
     MV square = base;
@@ -452,8 +461,9 @@ class Evaluator {
       if (is_constant(n.text) || vars_.count(n.text)) {
         throw EvalError(n.pos, "'" + n.text + "' is not a function (use '*' to multiply)");
       }
-      throw EvalError(n.pos, "unknown function '" + n.text + "' (functions: rev, grade, inner, "
-                                                             "outer, limit, point, translator)");
+      throw EvalError(n.pos, "unknown function '" + n.text +
+                                 "' (functions: rev, grade, inner, "
+                                 "outer, limit, point, translator)");
     }
     const std::string& f = n.text;
     if (f == "rev" || f == "limit") expect_arity(n, 1);
@@ -480,8 +490,7 @@ class Evaluator {
     // point / translator: three scalar arguments.
     std::array<L, 3> v;
     for (std::size_t i = 0; i < 3; ++i) {
-      v[i] = as_scalar(args[i], n.children[i].pos,
-                       f + "() argument " + std::to_string(i + 1));
+      v[i] = as_scalar(args[i], n.children[i].pos, f + "() argument " + std::to_string(i + 1));
     }
     return guarded(n.pos, [&] {
       if (f == "point") return g4motion::point(L(T(1)), v[0], v[1], v[2]);

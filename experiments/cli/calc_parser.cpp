@@ -20,10 +20,14 @@ std::string character_at(std::string_view s, std::size_t pos) {
 
 std::string describe(const Token& t) {
   switch (t.kind) {
-    case TokenKind::End: return "end of expression";
-    case TokenKind::Number: return "number '" + t.text + "'";
-    case TokenKind::Name: return "name '" + t.text + "'";
-    default: return "'" + t.text + "'";
+    case TokenKind::End:
+      return "end of expression";
+    case TokenKind::Number:
+      return "number '" + t.text + "'";
+    case TokenKind::Name:
+      return "name '" + t.text + "'";
+    default:
+      return "'" + t.text + "'";
   }
 }
 
@@ -46,8 +50,8 @@ class Parser {
         continue;
       }
       if (peek().kind != TokenKind::End) {
-        throw ParseError(peek().pos, "unexpected " + describe(peek()) +
-                                         " (statements are separated by ';')");
+        throw ParseError(peek().pos,
+                         "unexpected " + describe(peek()) + " (statements are separated by ';')");
       }
     }
     if (p.statements.empty()) throw ParseError(peek().pos, "empty expression");
@@ -83,8 +87,9 @@ class Parser {
     }
     s.expr = expr();
     if (peek().kind == TokenKind::Assign) {
-      throw ParseError(peek().pos, "unexpected '=' (only 'name = expr' at the start of a "
-                                   "statement assigns)");
+      throw ParseError(peek().pos,
+                       "unexpected '=' (only 'name = expr' at the start of a "
+                       "statement assigns)");
     }
     return s;
   }
@@ -160,7 +165,8 @@ class Parser {
       }
       case TokenKind::Name: {
         ++i_;
-        if (peek().kind != TokenKind::LParen) return Node{NodeKind::Name, t.pos, t.text, {}, {}, {}};
+        if (peek().kind != TokenKind::LParen)
+          return Node{NodeKind::Name, t.pos, t.text, {}, {}, {}};
         const std::size_t open = take().pos;
         Node call{NodeKind::Call, t.pos, t.text, {}, {}, {}};
         if (peek().kind == TokenKind::RParen) {
@@ -178,16 +184,16 @@ class Parser {
             return call;
           }
           throw ParseError(peek().pos, "expected ',' or ')' in the arguments of '" + t.text +
-                                           "' (opened at " + where(open) +
-                                           "), found " + describe(peek()));
+                                           "' (opened at " + where(open) + "), found " +
+                                           describe(peek()));
         }
       }
       case TokenKind::LParen: {
         const std::size_t open = take().pos;
         Node inner = expr();
         if (peek().kind != TokenKind::RParen) {
-          throw ParseError(peek().pos, "expected ')' to close the '(' at " +
-                                           where(open) + ", found " + describe(peek()));
+          throw ParseError(peek().pos, "expected ')' to close the '(' at " + where(open) +
+                                           ", found " + describe(peek()));
         }
         ++i_;
         return inner;
@@ -273,16 +279,36 @@ std::vector<Token> tokenize(std::string_view s) {
     }
     TokenKind kind;
     switch (c) {
-      case '+': kind = TokenKind::Plus; break;
-      case '-': kind = TokenKind::Minus; break;
-      case '*': kind = TokenKind::Star; break;
-      case '/': kind = TokenKind::Slash; break;
-      case '^': kind = TokenKind::Caret; break;
-      case '(': kind = TokenKind::LParen; break;
-      case ')': kind = TokenKind::RParen; break;
-      case ',': kind = TokenKind::Comma; break;
-      case ';': kind = TokenKind::Semicolon; break;
-      case '=': kind = TokenKind::Assign; break;
+      case '+':
+        kind = TokenKind::Plus;
+        break;
+      case '-':
+        kind = TokenKind::Minus;
+        break;
+      case '*':
+        kind = TokenKind::Star;
+        break;
+      case '/':
+        kind = TokenKind::Slash;
+        break;
+      case '^':
+        kind = TokenKind::Caret;
+        break;
+      case '(':
+        kind = TokenKind::LParen;
+        break;
+      case ')':
+        kind = TokenKind::RParen;
+        break;
+      case ',':
+        kind = TokenKind::Comma;
+        break;
+      case ';':
+        kind = TokenKind::Semicolon;
+        break;
+      case '=':
+        kind = TokenKind::Assign;
+        break;
       default: {
         const std::string ch = character_at(s, i);
         std::string hint;
@@ -307,7 +333,9 @@ std::string to_sexpr(const Node& n) {
   std::string s;
   switch (n.kind) {
     case NodeKind::Number:
-    case NodeKind::Name: s += n.text; break;
+    case NodeKind::Name:
+      s += n.text;
+      break;
     case NodeKind::Negate:
       s += "(-";
       s += to_sexpr(n.children[0]);

@@ -7,10 +7,10 @@
 //   term       := unary (('*' | '/') unary)*          left-associative
 //   unary      := '-' unary | power
 //   power      := primary ('^' exponent)?             right-associative
-//   exponent   := '-' exponent | power                so a^-1 parses (and is rejected when evaluated)
-//   primary    := NUMBER | NAME | NAME '(' expr (',' expr)* ')' | NAME '(' ')' | '(' expr ')'
-//   NUMBER     := digits ('.' digits)?                read as an exact rational: 0.1 is 1/10
-//   NAME       := [A-Za-z_][A-Za-z0-9_]*
+//   exponent   := '-' exponent | power                so a^-1 parses (and is rejected when
+//   evaluated) primary    := NUMBER | NAME | NAME '(' expr (',' expr)* ')' | NAME '(' ')' | '('
+//   expr ')' NUMBER     := digits ('.' digits)?                read as an exact rational: 0.1 is
+//   1/10 NAME       := [A-Za-z_][A-Za-z0-9_]*
 // Unary minus binds looser than '^' (as in mathematics, -e1^2 is -(e1^2) = -1) and tighter than
 // '*' and '/'. Chains of '+'/'-' and of '*'/'/' are stored flat (one node, many operands), so a
 // long sum does not make a deep tree; nesting (parentheses, unary minus, '^') is limited to
@@ -49,8 +49,21 @@ class ParseError : public SourceError {
   using SourceError::SourceError;
 };
 
-enum class TokenKind { Number, Name, Plus, Minus, Star, Slash, Caret, LParen, RParen, Comma,
-                       Semicolon, Assign, End };
+enum class TokenKind {
+  Number,
+  Name,
+  Plus,
+  Minus,
+  Star,
+  Slash,
+  Caret,
+  LParen,
+  RParen,
+  Comma,
+  Semicolon,
+  Assign,
+  End
+};
 
 struct Token {
   TokenKind kind;
@@ -77,8 +90,9 @@ struct Node {
   std::size_t pos;  // offset of the token that best identifies the node (operator, name, '(')
   std::string text;
   std::vector<Node> children;
-  std::vector<char> ops;              // Sum / Product only, one per child
-  std::vector<std::size_t> op_pos;    // Sum / Product only: offset of each operator (child 0: its pos)
+  std::vector<char> ops;  // Sum / Product only, one per child
+  std::vector<std::size_t>
+      op_pos;  // Sum / Product only: offset of each operator (child 0: its pos)
 };
 
 struct Statement {

@@ -4,10 +4,9 @@
 // the lemma's proof with all its ε terms, and the limit ε → 0 giving the Cartesian point. Every
 // claim printed is also checked; a failed check is reported and the exit status is 1.
 #include <array>
+#include <boost/multiprecision/cpp_int.hpp>
 #include <ostream>
 #include <string>
-
-#include <boost/multiprecision/cpp_int.hpp>
 
 #include "commands.hpp"
 #include "g4motion/algebra/laurent.hpp"
@@ -70,11 +69,11 @@ int run_demo(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   Checker ck(out);
-  const Q c(3, 5), s(4, 5);                    // cos, sin of half the rotation angle
-  const Vec a = {Q(2, 3), Q(1, 3), Q(2, 3)};   // a rational unit axis
-  const Vec d = {Q(2), Q(-1), Q(4)};           // translation through d, u = d/2
+  const Q c(3, 5), s(4, 5);                   // cos, sin of half the rotation angle
+  const Vec a = {Q(2, 3), Q(1, 3), Q(2, 3)};  // a rational unit axis
+  const Vec d = {Q(2), Q(-1), Q(4)};          // translation through d, u = d/2
   const Vec u = {d[0] / 2, d[1] / 2, d[2] / 2};
-  const Vec v = {Q(1), Q(2), Q(3)};            // P = e0 + v, the point (1, 2, 3)
+  const Vec v = {Q(1), Q(2), Q(3)};  // P = e0 + v, the point (1, 2, 3)
   const L eps = L::epsilon();
 
   const MV R = rotor<Q>(c, s, a[0], a[1], a[2]);
@@ -83,7 +82,8 @@ int run_demo(const Args& args, std::ostream& out, std::ostream& err) {
   const MV one = MV::scalar(L(Q(1)));
 
   out << "g4motion demo: Lemma 2.4 of Mullineux, Cripps & Cross (CAGD 2018), in exact arithmetic\n"
-      << "  (G4: e0\xC2\xB2 = \xCE\xB5\xE2\x81\xBB\xC2\xB9, e1\xC2\xB2 = e2\xC2\xB2 = e3\xC2\xB2 = 1;"
+      << "  (G4: e0\xC2\xB2 = \xCE\xB5\xE2\x81\xBB\xC2\xB9, e1\xC2\xB2 = e2\xC2\xB2 = e3\xC2\xB2 = "
+         "1;"
       << " coefficients are Laurent series in \xCE\xB5 over the rationals)\n\n";
   out << "R = c + s(a1 e23 + a2 e31 + a3 e12), c = 3/5, s = 4/5, a = " << str(a) << ":\n"
       << "  R = " << R << '\n';
@@ -121,14 +121,16 @@ int run_demo(const Args& args, std::ostream& out, std::ostream& err) {
   const Q cg = c * c - s * s, sg = 2 * c * s;
   const Vec axv = cross(a, v);
   Vec expect;
-  for (int i = 0; i < 3; ++i) expect[i] = v[i] * cg + axv[i] * sg + a[i] * dot(a, v) * (1 - cg) + d[i];
+  for (int i = 0; i < 3; ++i)
+    expect[i] = v[i] * cg + axv[i] * sg + a[i] * dot(a, v) * (1 - cg) + d[i];
   ck.check("= rotation of v through \xCE\xB3 about a, then + d (Rodrigues)", x == expect);
   ck.check("w \xE2\x86\x92 1 and no negative powers", weight(SPS).standard_part() == 1);
 
   // ---- (ii) ----
   const Vec d2 = {Q(-2), Q(6), Q(0)};
   const MV U2 = T, V2 = R * translator<Q>(d2[0], d2[1], d2[2]);
-  out << "\nLemma 2.4 (ii): Q = \xC2\xBD(U\xCC\x84PV + V\xCC\x84PU) is a point with w(Q) = c w(P),\n"
+  out << "\nLemma 2.4 (ii): Q = \xC2\xBD(U\xCC\x84PV + V\xCC\x84PU) is a point with w(Q) = c "
+         "w(P),\n"
       << "  c the cosine of half the rotation angle of VU\xCC\x84; here U = T, V = R T(d'), d' = "
       << str(d2) << '\n';
   const MV Qp = (U2.reverse() * P * V2 + V2.reverse() * P * U2) * L(Q(1, 2));

@@ -65,7 +65,7 @@ TEST(CalcTokenizer, RejectsBadCharactersAtTheirPosition) {
   EXPECT_EQ(parse_error_pos("1.x"), 2u);    // digit required after '.'
   EXPECT_EQ(parse_error_pos("1.5.2"), 3u);  // a second '.'
   EXPECT_EQ(parse_error_pos(".5"), 0u);
-  EXPECT_EQ(parse_error_pos("2e1"), 1u);    // no scientific notation, no juxtaposition
+  EXPECT_EQ(parse_error_pos("2e1"), 1u);           // no scientific notation, no juxtaposition
   EXPECT_EQ(parse_error_pos("1 + \xCE\xB5"), 4u);  // a UTF-8 epsilon
 }
 
@@ -75,7 +75,7 @@ TEST(CalcParser, PrecedenceAndAssociativity) {
   EXPECT_EQ(sx("1 / 2 * 3"), "(1 / 2 * 3)");
   EXPECT_EQ(sx("-e1^2"), "(-(e1^2))");
   EXPECT_EQ(sx("-2*3"), "((-2) * 3)");
-  EXPECT_EQ(sx("2^3^2"), "(2^(3^2))");       // right-associative
+  EXPECT_EQ(sx("2^3^2"), "(2^(3^2))");  // right-associative
   EXPECT_EQ(sx("2^-1"), "(2^(-1))");
   EXPECT_EQ(sx("(1 + 2) * 3"), "((1 + 2) * 3)");
   EXPECT_EQ(sx("--e1"), "(-(-e1))");
@@ -302,7 +302,8 @@ TEST(CalcEval, Functions) {
   EXPECT_EQ(value("rev(e12)"), J(R"({"e12": {"0": "-1"}})"));
   EXPECT_EQ(value("rev(e123)"), J(R"({"e123": {"0": "-1"}})"));
   EXPECT_EQ(value("rev(w)"), J(R"({"e0123": {"0": "1"}})"));
-  EXPECT_EQ(value("rev(1 + e1 + e23)"), J(R"({"1": {"0": "1"}, "e1": {"0": "1"}, "e23": {"0": "-1"}})"));
+  EXPECT_EQ(value("rev(1 + e1 + e23)"),
+            J(R"({"1": {"0": "1"}, "e1": {"0": "1"}, "e23": {"0": "-1"}})"));
   EXPECT_EQ(value("grade(1 + e1 + e12 + e123 + w, 2)"), J(R"({"e12": {"0": "1"}})"));
   EXPECT_EQ(value("grade(1 + e1 + e12 + e123 + w, 0)"), J(R"({"1": {"0": "1"}})"));
   EXPECT_EQ(value("grade(1 + e1 + e12 + e123 + w, 4)"), J(R"({"e0123": {"0": "1"}})"));
@@ -383,9 +384,9 @@ TEST(CalcEval, FloatMode) {
   ASSERT_TRUE(diff.contains("1"));
   EXPECT_EQ(std::stod(diff["1"]["0"].get<std::string>()), 0.1 + 0.2 - 0.3);
   // 2cs with c = 0.6, s = 0.8, to double rounding.
-  EXPECT_NEAR(std::stod(value("R = 0.6 + 0.8*e12; limit(rev(R)*e1*R)", true)["e2"]["0"]
-                            .get<std::string>()),
-              0.96, 1e-15);
+  EXPECT_NEAR(
+      std::stod(value("R = 0.6 + 0.8*e12; limit(rev(R)*e1*R)", true)["e2"]["0"].get<std::string>()),
+      0.96, 1e-15);
   EXPECT_EQ(calc({"--float", "1/0"}).code, 2);
   EXPECT_EQ(calc({"--float", "1" + std::string(400, '0')}).code, 2);  // beyond double
   EXPECT_EQ(calc({"--float", "e1^0.5"}).code, 2);
@@ -408,8 +409,8 @@ TEST(CalcEval, TextOutput) {
 }
 
 TEST(CalcErrors, MalformedExpressions) {
-  for (const char* expr : {"", "1 +", "(1", "1 2", "$", "e1 +* e2", "1..2", ")", "rev(", "a = ",
-                           "= 1", "2e1", "1;2 3", "e1 ** 2", "1 + \xCE\xB5"}) {
+  for (const char* expr : {"", "1 +", "(1", "1 2", "$", "e1 +* e2", "1..2", ")", "rev(",
+                           "a = ", "= 1", "2e1", "1;2 3", "e1 ** 2", "1 + \xCE\xB5"}) {
     const std::string err = fails(expr);
     EXPECT_TRUE(contains(err, "malformed")) << expr << "\n" << err;
   }
