@@ -164,6 +164,8 @@ int run_solve(const Args& args, std::ostream& out, std::ostream& err) {
            "close to 2n/(t1 - t0)); scale the inputs or raise the degree\n";
     return 3;
   }
+  for (auto& pose : file.control_poses)
+    for (auto& x : pose.coefficients()) x += 0.0;  // write -0 as 0
   const std::string content = to_json(file).dump(2) + "\n";
   if (!have_out || out_path == "-") {
     out << content;

@@ -160,11 +160,10 @@ TEST(CeresEnergyFit, ClosedFormDistanceFromOptimum) {
 // n − 3 interior poses (so the counted degree is n); the exact derivatives of the solved motion
 // meet every constraint to 1e-10 relative; Ceres agrees with the closed form on a subset.
 TEST(RandomSuite, ExactDerivativesMeetConstraintsAndCeresAgrees) {
-#if defined(__SANITIZE_ADDRESS__)
-  const int count = 2000;  // scaled down under AddressSanitizer (about 10× slower)
-  const int ceres_every = 50;
-#else
   const int count = 12000;
+#if defined(__SANITIZE_ADDRESS__)
+  const int ceres_every = 5;  // Ceres on a fifth of the sets under AddressSanitizer (slower)
+#else
   const int ceres_every = 1;
 #endif
   std::mt19937_64 rng(20180403);
