@@ -14,6 +14,7 @@ constexpr std::string_view kUsage =
     "  sample  evaluate a motion file at parameters\n"
     "  solve   build a motion from pose and velocity constraints\n"
     "  demo    short demonstration of the exact algebra (Lemma 2.4)\n"
+    "  reproduce  reproduce the paper's examples (report, tables, figures)\n"
     "run 'g4motion <command> --help' for the options of one command\n";
 
 }  // namespace
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     if (command == "sample") return run_sample(args, std::cout, std::cerr);
     if (command == "solve") return run_solve(args, std::cout, std::cerr);
     if (command == "demo") return run_demo(args, std::cout, std::cerr);
+    if (command == "reproduce") return run_reproduce(args, std::cout, std::cerr);
     if (command == "--help" || command == "-h" || command == "help") {
       std::cout << kUsage;
       return 0;
