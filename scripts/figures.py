@@ -1,0 +1,92 @@
+#!/usr/bin/python3
+"""Figures for the Mullineux, Cripps & Cross (2018) reproduction package.
+
+usage: /usr/bin/python3 scripts/figures.py RESULTS.json FIGDIR
+
+Reads the results.json that `g4motion reproduce` writes and draws, for each example, the 3D path
+of the reference point of the Bezier motion, the slerp motion and the matrix-method baseline on
+the same control poses, with the body frames of the Bezier motion at t = i/n (thick), its frames at
+a few samples (thin) and the control poses' own frames (dashed). Writes FIGDIR/<example>.png.
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")
+METHODS = (("bezier", "Bezier (this paper)", "black", "-"),
+           ("slerp", "slerp", "tab:orange", "--"),
+           ("matrix", "matrix method (polar)", "tab:purple", ":"))
+
+
+def draw_frame(ax, origin, axes, scale, width, style="-"):
+    for k, tip in enumerate(axes):
+        d = [(tip[i] - origin[i]) * scale for i in range(3)]
+        ax.plot([origin[0], origin[0] + d[0]], [origin[1], origin[1] + d[1]],
+                [origin[2], origin[2] + d[2]], color=AXIS_COLOURS[k], lw=width, ls=style)
+
+
+def set_equal(ax, pts):
+    lo = [min(p[i] for p in pts) for i in range(3)]
+    hi = [max(p[i] for p in pts) for i in range(3)]
+    mid = [(lo[i] + hi[i]) / 2 for i in range(3)]
+    half = max(max(hi[i] - lo[i] for i in range(3)) / 2, 1e-9)
+    for i, setter in enumerate((ax.set_xlim, ax.set_ylim, ax.set_zlim)):
+        setter(mid[i] - half, mid[i] + half)
+
+
+def figure(name, ex, path):
+    samples = ex["samples"]
+    fig = plt.figure(figsize=(8, 7))
+    ax = fig.add_subplot(111, projection="3d")
+    pts = []
+    for key, label, colour, style in METHODS:
+        ref = samples[key]["reference"]
+        pts += ref
+        ax.plot([p[0] for p in ref], [p[1] for p in ref], [p[2] for p in ref],
+                color=colour, ls=style, lw=2 if key == "bezier" else 1.5, label=label)
+    span = max(max(p[i] for p in pts) - min(p[i] for p in pts) for i in range(3))
+    scale = 0.08 * span  # the body axes are unit vectors; draw them at a visible length
+    bez = samples["bezier"]
+    n = len(bez["reference"])
+    for j in range(0, n, max(1, (n - 1) // 10)):
+        draw_frame(ax, bez["reference"][j], [bez["axes"][k][j] for k in range(3)], scale, 0.7)
+    for f in ex["frames"]:
+        draw_frame(ax, f["motion_origin"], f["motion_axes"], scale, 2.5)
+        draw_frame(ax, f["control_pose_origin"], f["control_pose_axes"], scale, 1.0, "--")
+        pts.append(f["control_pose_origin"])
+    cps = [f["control_pose_origin"] for f in ex["frames"]]
+    ax.plot([p[0] for p in cps], [p[1] for p in cps], [p[2] for p in cps], "o", color="grey",
+            ms=4, label="control poses (dashed frames)")
+    set_equal(ax, pts)
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
+    worst = ex["comparison"]
+    ax.set_title(f"{name}: degree {ex['degree']}; thick frames: Bezier motion at t = i/n\n"
+                 f"max |Bezier - slerp| = {worst['max_deviation_bezier_slerp']:.3g}, "
+                 f"max |Bezier - matrix| = {worst['max_deviation_bezier_matrix']:.3g}", fontsize=10)
+    ax.legend(loc="upper left", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(argv):
+    if len(argv) != 3:
+        print(__doc__, file=sys.stderr)
+        return 2
+    with open(argv[1], encoding="utf-8") as f:
+        results = json.load(f)
+    os.makedirs(argv[2], exist_ok=True)
+    for name, ex in results["examples"].items():
+        figure(name, ex, os.path.join(argv[2], name + ".png"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
