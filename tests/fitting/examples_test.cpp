@@ -12,13 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-// GCC 12 reports a false -Wmaybe-uninitialized inside motion/bspline.hpp's bspline_basis (the
-// a[2][C] work array of the Piegl–Tiller algorithm) when BSplineMotion::derivative is inlined
-// here; reported to the motion layer's owner.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include "g4motion/fitting/interpolation.hpp"
-#pragma GCC diagnostic pop
 
 namespace {
 

@@ -68,6 +68,7 @@ void bspline_basis(int degree, std::span<const T> knots, int span, const T& u, i
   T ndu[C][C];
   T left[C], right[C];
   T a[2][C];
+  for (int k = 0; k <= p; ++k) a[0][k] = a[1][k] = T(0);  // (also quiets GCC 12's -Wmaybe-uninitialized)
   ndu[0][0] = T(1);
   for (int j = 1; j <= p; ++j) {
     left[j] = u - knots[span + 1 - j];
