@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_test_util.hpp"
 #include "commands.hpp"
 
 namespace {
@@ -21,44 +22,22 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-std::string source_dir() {
-  const char* dir = std::getenv("G4MOTION_SOURCE_DIR");
-  if (dir) return dir;
-  const std::string f = __FILE__;
-  return f.substr(0, f.rfind("/tests/"));
-}
-
-std::string examples_path() { return source_dir() + "/papers/mullineux2018/examples.json"; }
-
-struct Result {
-  int status;
-  std::string out, err;
-};
+using g4motion::cli::test::examples_path;
+using Result = g4motion::cli::test::CommandResult;
 
 Result run(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int status = g4motion::cli::run_reproduce(args, out, err);
-  return {status, out.str(), err.str()};
+  return g4motion::cli::test::run_command(g4motion::cli::run_reproduce, args);
 }
 
-class ReproduceCommand : public ::testing::Test {
+class ReproduceCommand : public g4motion::cli::test::TempDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("g4motion_reproduce_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    TempDirTest::SetUp();
     fs::create_directories(dir_ / "out");
   }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string out_dir() const { return (dir_ / "out").string(); }
   bool out_dir_empty() const { return fs::is_empty(dir_ / "out"); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  fs::path dir_;
+  std::string write(const std::string& name, const std::string& text) { return write_file(name, text); }
 };
 
 // One successful run shared by the property tests (the command takes a fraction of a second).

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_test_util.hpp"
 #include "commands.hpp"
 #include "g4motion/motion/kinematics.hpp"
 #include "motion_file.hpp"
@@ -23,15 +24,10 @@ namespace fs = std::filesystem;
 using g4motion::Pose;
 using V = g4motion::Vector3<double>;
 
-struct Result {
-  int status;
-  std::string out, err;
-};
+using Result = g4motion::cli::test::CommandResult;
 
 Result sample(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int status = g4motion::cli::run_sample(args, out, err);
-  return {status, out.str(), err.str()};
+  return g4motion::cli::test::run_command(g4motion::cli::run_sample, args);
 }
 
 json pose_json(const Pose<double>& p) {
@@ -40,13 +36,10 @@ json pose_json(const Pose<double>& p) {
   return a;
 }
 
-class SampleCommand : public ::testing::Test {
+class SampleCommand : public g4motion::cli::test::TempDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("g4motion_sample_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    TempDirTest::SetUp();
     // A quadratic Bézier motion on [2, 4]: identity, a translation by (2,0,0), a rotation of 1 rad
     // about z.
     s0_ = Pose<double>();
@@ -57,13 +50,11 @@ class SampleCommand : public ::testing::Test {
                {"control_poses", {pose_json(s0_), pose_json(s1_), pose_json(s2_)}},
                {"domain", {2.0, 4.0}}};
   }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string write(const json& j, const std::string& name = "motion.json") {
     const std::string p = (dir_ / name).string();
     std::ofstream(p) << j.dump();
     return p;
   }
-  fs::path dir_;
   Pose<double> s0_, s1_, s2_;
   json bezier_;
 };

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_test_util.hpp"
 #include "commands.hpp"
 #include "motion_file.hpp"
 
@@ -19,51 +20,26 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-std::string source_dir() {
-  const char* dir = std::getenv("G4MOTION_SOURCE_DIR");
-  if (dir) return dir;
-  const std::string f = __FILE__;
-  return f.substr(0, f.rfind("/tests/"));
-}
+using Result = g4motion::cli::test::CommandResult;
 
 json examples() {
-  std::ifstream in(source_dir() + "/papers/mullineux2018/examples.json");
+  std::ifstream in(g4motion::cli::test::examples_path());
   return json::parse(in);
 }
 
-struct Result {
-  int status;
-  std::string out, err;
-};
-
 Result run(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int status = g4motion::cli::run_solve(args, out, err);
-  return {status, out.str(), err.str()};
+  return g4motion::cli::test::run_command(g4motion::cli::run_solve, args);
 }
 
-class SolveCommand : public ::testing::Test {
+class SolveCommand : public g4motion::cli::test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("g4motion_solve_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
+  std::string write(const std::string& name, const std::string& text) { return write_file(name, text); }
   Result solve_text(const std::string& text) { return run({write("spec.json", text)}); }
   Result solve_json(const json& j) { return solve_text(j.dump()); }
   static json spec_of(const std::string& example) {
     json ex = examples()["examples"][example];
     return json{{"degree", ex["degree"]}, {"reference_point", ex["reference_point"]}, {"poses", ex["poses"]}};
   }
-  fs::path dir_;
 };
 
 void expect_printed(const json& motion, const json& printed) {
