@@ -208,19 +208,11 @@ class BezierMotion {
   /// A motion with f applied to every control pose (e.g. a change of frame, invariance.hpp).
   template <class F>
   BezierMotion map_control_poses(F f) const {
-    std::vector<Pose<T>> q;
-    q.reserve(poses_.size());
-    for (const auto& p : poses_) q.push_back(f(p));
-    return BezierMotion(std::move(q), t0_, t1_);
+    return BezierMotion(motion_detail::mapped_poses(poses_, f), t0_, t1_);
   }
 
   /// max_i w(S_i): the scale against which a small weight S̄(t)S(t) counts as degenerate.
-  T reference_weight() const {
-    T w(0);
-    for (const auto& p : poses_)
-      if (p.weight().scalar > w) w = p.weight().scalar;
-    return w;
-  }
+  T reference_weight() const { return motion_detail::max_weight(poses_); }
 
  private:
   std::vector<Pose<T>> poses_;

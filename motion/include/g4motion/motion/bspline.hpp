@@ -288,18 +288,11 @@ class BSplineMotion {
   /// A motion with f applied to every control pose (same knots).
   template <class F>
   BSplineMotion map_control_poses(F f) const {
-    std::vector<Pose<T>> q;
-    q.reserve(poses_.size());
-    for (const auto& p : poses_) q.push_back(f(p));
-    return BSplineMotion(std::move(q), knots_, degree_);
+    return BSplineMotion(motion_detail::mapped_poses(poses_, f), knots_, degree_);
   }
 
-  T reference_weight() const {
-    T w(0);
-    for (const auto& p : poses_)
-      if (p.weight().scalar > w) w = p.weight().scalar;
-    return w;
-  }
+  /// max_i w(S_i) (see BezierMotion::reference_weight).
+  T reference_weight() const { return motion_detail::max_weight(poses_); }
 
  private:
   // Blossom of span k at (u_k repeated a times, u_{k+1} repeated b times), a + b = d.

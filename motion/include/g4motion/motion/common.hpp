@@ -5,6 +5,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "g4motion/algebra/pose.hpp"
 
@@ -64,6 +65,24 @@ inline Coeffs<T> combine(const T& a, const Coeffs<T>& x, const T& b, const Coeff
   Coeffs<T> r;
   for (int k = 0; k < 8; ++k) r[k] = a * x[k] + b * y[k];
   return r;
+}
+
+/// f applied to every control pose (a change of frame, invariance.hpp).
+template <class T, class F>
+std::vector<Pose<T>> mapped_poses(const std::vector<Pose<T>>& poses, F f) {
+  std::vector<Pose<T>> q;
+  q.reserve(poses.size());
+  for (const auto& p : poses) q.push_back(f(p));
+  return q;
+}
+
+/// max_i w(S_i): the scale against which a small weight S̄(t)S(t) counts as degenerate.
+template <class T>
+T max_weight(const std::vector<Pose<T>>& poses) {
+  T w(0);
+  for (const auto& p : poses)
+    if (p.weight().scalar > w) w = p.weight().scalar;
+  return w;
 }
 
 }  // namespace motion_detail

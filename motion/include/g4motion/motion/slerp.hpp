@@ -148,10 +148,7 @@ class SlerpMotion {
 
   template <class F>
   SlerpMotion map_control_poses(F f) const {
-    std::vector<Pose<T>> q;
-    q.reserve(poses_.size());
-    for (const auto& p : poses_) q.push_back(f(p));
-    return SlerpMotion(std::move(q), t0_, t1_);
+    return SlerpMotion(motion_detail::mapped_poses(poses_, f), t0_, t1_);
   }
 
   /// 1: the motion is made of unit poses.
