@@ -43,7 +43,9 @@ class ReproduceCommand : public g4motion::cli::test::TempDirTest {
 // One successful run shared by the property tests (the command takes a fraction of a second).
 const json& results() {
   static const json r = [] {
-    const fs::path dir = fs::temp_directory_path() / "g4motion_reproduce_test_shared";
+    // One directory per process: CTest runs the tests of this file in parallel processes.
+    const fs::path dir =
+        fs::temp_directory_path() / ("g4motion_reproduce_test_shared_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     const Result res = run({"--examples", examples_path(), "--out", dir.string()});
