@@ -152,41 +152,21 @@ std::string unique_suffix() {
   return fmt::format("{:08x}{:08x}", rd(), rd());
 }
 
-// Solve a spec exactly as `g4motion solve SPEC -o MOTION` does (run_solve itself).
-MotionFile solve_spec(const json& spec, const std::string& ptr) {
-  const fs::path dir = fs::temp_directory_path();
-  const std::string stem = "g4motion-reproduce-" + unique_suffix();
-  const fs::path spec_path = dir / (stem + "-spec.json");
-  const fs::path motion_path = dir / (stem + "-motion.json");
-  {
-    std::ofstream out(spec_path, std::ios::binary);
-    out << spec.dump(1) << '\n';
-    if (!out) throw IoError{"cannot write the temporary spec file '" + spec_path.string() + "'"};
-  }
-  std::ostringstream sink, err;
-  const int status = run_solve({spec_path.string(), "-o", motion_path.string()}, sink, err);
-  std::error_code ec;
-  fs::remove(spec_path, ec);
-  if (status != 0) {
-    fs::remove(motion_path, ec);
-    std::string msg = err.str();
-    const std::string prefix = "g4motion solve: " + spec_path.string() + ": ";
-    if (msg.rfind(prefix, 0) == 0) msg = msg.substr(prefix.size());
-    while (!msg.empty() && msg.back() == '\n') msg.pop_back();
-    if (status == 1) throw IoError{msg};
-    // "/poses/0/velocity: ..." → "<ptr>/poses/0/velocity: ..."
-    if (!msg.empty() && msg[0] == '/') throw InputError{ptr + msg.substr(0, msg.find(':')), msg.substr(msg.find(':') + 2)};
-    throw InputError{ptr, msg};
-  }
-  MotionFile file;
+// Parse and solve a spec exactly as `g4motion solve` does (the same parse_spec and solve());
+// errors name the field below `ptr`.
+SolveSpec parse_spec_at(const json& spec, const std::string& ptr) {
   try {
-    file = read_motion_file(motion_path.string());
-  } catch (const std::exception& e) {
-    fs::remove(motion_path, ec);
-    throw IoError{std::string("cannot read back the solved motion: ") + e.what()};
+    return parse_spec(spec);
+  } catch (const SpecError& e) {
+    throw InputError{ptr + e.pointer(), e.message()};
   }
-  fs::remove(motion_path, ec);
-  return file;
+}
+MotionFile solve_spec(const SolveSpec& spec, const std::string& ptr) {
+  try {
+    return solve(spec);
+  } catch (const SolveError& e) {
+    throw InputError{ptr + e.pointer(), e.message()};
+  }
 }
 
 // ---- the matrix-method baseline -------------------------------------------------------------
@@ -330,13 +310,8 @@ struct ExampleResult {
 ExampleResult reproduce_example(const std::string& name, const json& e, const std::string& ptr) {
   if (!e.is_object()) throw InputError{ptr, "must be an object"};
   const json spec_json = spec_of(e);
-  SolveSpec spec;
-  try {
-    spec = parse_spec(spec_json);
-  } catch (const SpecError& err) {
-    throw InputError{ptr + err.pointer(), err.message()};
-  }
-  const MotionFile file = solve_spec(spec_json, ptr);
+  const SolveSpec spec = parse_spec_at(spec_json, ptr);
+  const MotionFile file = solve_spec(spec, ptr);
   const BezierMotion<double> bez(file.control_poses, file.t0, file.t1);
   const SlerpMotion<double> slerp(file.control_poses, file.t0, file.t1);
   const MatrixMotion mat(file.control_poses, file.t0, file.t1);
@@ -563,7 +538,7 @@ ExampleResult reproduce_example(const std::string& name, const json& e, const st
     json alt = spec_json;
     alt["poses"][1]["axis"] = {0.267, 0.535, 0.802};
     alt["poses"][1]["angle"] = 1.959;
-    const MotionFile af = solve_spec(alt, ptr);
+    const MotionFile af = solve_spec(parse_spec_at(alt, ptr), ptr);
     double worst = 0;
     for (std::size_t i = 0; i < npose; ++i)
       for (int k = 0; k < 8; ++k) worst = std::max(worst, std::abs((*printed)[i][k] - af.control_poses[i][k]));

@@ -12,6 +12,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "commands.hpp"
 #include "motion_file.hpp"
@@ -43,6 +44,69 @@ std::string pointer_of(const fitting::ConstraintError& e, const char* field) {
 }
 
 }  // namespace
+
+SolveError::SolveError(int status, std::string pointer, const std::string& message)
+    : std::runtime_error(pointer + ": " + message),
+      status_(status),
+      pointer_(std::move(pointer)),
+      message_(message) {}
+
+MotionFile solve(const SolveSpec& spec) {
+  MotionFile file;
+  try {
+    if (spec.motion == "bezier") {
+      fitting::BezierOptions opt;
+      opt.degree = spec.degree;
+      opt.reference_point = spec.reference_point;
+      if (!spec.degree && fitting::minimal_bezier_degree(spec.poses, opt) > kMaxDegree) {
+        throw SolveError(3, "/poses",
+                         "the constraints need a Bezier motion of degree " +
+                             std::to_string(fitting::minimal_bezier_degree(spec.poses, opt)) +
+                             ", above the maximum " + std::to_string(kMaxDegree) +
+                             "; use \"motion\": \"bspline\" (or fewer constraints / a longer "
+                             "parameter domain)");
+      }
+      file = make_motion_file(fitting::interpolate_bezier(spec.poses, opt), spec.reference_point);
+    } else {
+      fitting::BSplineOptions opt;
+      opt.degree = spec.degree;
+      opt.reference_point = spec.reference_point;
+      file = make_motion_file(fitting::interpolate_bspline(spec.poses, opt), spec.reference_point);
+    }
+  } catch (const fitting::ConstraintError& e) {
+    using K = fitting::ConstraintError::Kind;
+    switch (e.kind()) {
+      case K::invalid:
+        throw SolveError(2, pointer_of(e, ""), e.what());
+      case K::degree_too_small:
+        throw SolveError(2, "/degree", e.what());
+      case K::infeasible:
+        throw SolveError(3, pointer_of(e, "angular_velocity"), e.what());
+      case K::unsupported:
+        throw SolveError(spec.motion == "bspline" && e.index() &&
+                                 (*e.index() == 0 || *e.index() + 1 == spec.poses.size())
+                             ? 2
+                             : 3,
+                         pointer_of(e, "velocity"), e.what());
+      case K::singular:
+        throw SolveError(3, "/poses",
+                         std::string(e.what()) + "; try another degree or move the interior parameters");
+    }
+    throw SolveError(3, "/poses", e.what());
+  } catch (const std::invalid_argument& e) {
+    throw SolveError(2, "/poses", e.what());
+  } catch (const std::domain_error& e) {
+    throw SolveError(3, "/poses", e.what());
+  }
+  if (!all_finite(file)) {
+    throw SolveError(3, "/poses",
+                     "the solution overflows double precision (inputs too large, or |Omega| too close "
+                     "to 2n/(t1 - t0)); scale the inputs or raise the degree");
+  }
+  for (auto& pose : file.control_poses)
+    for (auto& x : pose.coefficients()) x += 0.0;  // write -0 as 0
+  return file;
+}
 
 int run_solve(const Args& args, std::ostream& out, std::ostream& err) {
   std::string spec_path, out_path;
@@ -109,63 +173,11 @@ int run_solve(const Args& args, std::ostream& out, std::ostream& err) {
 
   MotionFile file;
   try {
-    if (spec.motion == "bezier") {
-      fitting::BezierOptions opt;
-      opt.degree = spec.degree;
-      opt.reference_point = spec.reference_point;
-      if (!spec.degree && fitting::minimal_bezier_degree(spec.poses, opt) > kMaxDegree) {
-        err << "g4motion solve: " << spec_path << ": /poses: the constraints need a Bezier motion of degree "
-            << fitting::minimal_bezier_degree(spec.poses, opt) << ", above the maximum " << kMaxDegree
-            << "; use \"motion\": \"bspline\" (or fewer constraints / a longer parameter domain)\n";
-        return 3;
-      }
-      file = make_motion_file(fitting::interpolate_bezier(spec.poses, opt), spec.reference_point);
-    } else {
-      fitting::BSplineOptions opt;
-      opt.degree = spec.degree;
-      opt.reference_point = spec.reference_point;
-      file = make_motion_file(fitting::interpolate_bspline(spec.poses, opt), spec.reference_point);
-    }
-  } catch (const fitting::ConstraintError& e) {
-    using K = fitting::ConstraintError::Kind;
-    switch (e.kind()) {
-      case K::invalid:
-        err << "g4motion solve: " << spec_path << ": " << pointer_of(e, "") << ": " << e.what() << '\n';
-        return 2;
-      case K::degree_too_small:
-        err << "g4motion solve: " << spec_path << ": /degree: " << e.what() << '\n';
-        return 2;
-      case K::infeasible:
-        err << "g4motion solve: " << spec_path << ": " << pointer_of(e, "angular_velocity") << ": "
-            << e.what() << '\n';
-        return 3;
-      case K::unsupported:
-        err << "g4motion solve: " << spec_path << ": " << pointer_of(e, "velocity") << ": " << e.what() << '\n';
-        return spec.motion == "bspline" && e.index() &&
-                       (*e.index() == 0 || *e.index() + 1 == spec.poses.size())
-                   ? 2
-                   : 3;
-      case K::singular:
-        err << "g4motion solve: " << spec_path << ": /poses: " << e.what()
-            << "; try another degree or move the interior parameters\n";
-        return 3;
-    }
-    return 3;
-  } catch (const std::invalid_argument& e) {
-    err << "g4motion solve: " << spec_path << ": /poses: " << e.what() << '\n';
-    return 2;
-  } catch (const std::domain_error& e) {
-    err << "g4motion solve: " << spec_path << ": /poses: " << e.what() << '\n';
-    return 3;
+    file = solve(spec);
+  } catch (const SolveError& e) {
+    err << "g4motion solve: " << spec_path << ": " << e.what() << '\n';
+    return e.status();
   }
-  if (!all_finite(file)) {
-    err << "g4motion solve: " << spec_path
-        << ": /poses: the solution overflows double precision (inputs too large, or |Omega| too "
-           "close to 2n/(t1 - t0)); scale the inputs or raise the degree\n";
-    return 3;
-  }
-  for (auto& pose : file.control_poses)
-    for (auto& x : pose.coefficients()) x += 0.0;  // write -0 as 0
   const std::string content = to_json(file).dump(2) + "\n";
   if (!have_out || out_path == "-") {
     out << content;

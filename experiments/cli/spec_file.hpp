@@ -45,4 +45,24 @@ nlohmann::json parse_spec_text(const std::string& text);
 /// Validate and convert; throws SpecError.
 SolveSpec parse_spec(const nlohmann::json& j);
 
+/// A spec that parses but cannot be solved as asked: status() is the exit status (2 invalid input,
+/// 3 constraints that cannot be met), pointer() the JSON pointer of the field at fault.
+class SolveError : public std::runtime_error {
+ public:
+  SolveError(int status, std::string pointer, const std::string& message);
+  int status() const noexcept { return status_; }
+  const std::string& pointer() const noexcept { return pointer_; }
+  const std::string& message() const noexcept { return message_; }
+
+ private:
+  int status_;
+  std::string pointer_;
+  std::string message_;
+};
+
+struct MotionFile;
+/// Solve a spec as `g4motion solve` does (Theorem 5.1 at the ends, interior poses by the
+/// interpolation layer); the result has only finite numbers. Throws SolveError.
+MotionFile solve(const SolveSpec& spec);
+
 }  // namespace g4motion::cli
