@@ -12,7 +12,9 @@
 #include <utility>
 #include <vector>
 
+#include "g4motion/algebra/exact_pose.hpp"
 #include "g4motion/algebra/multivector.hpp"
+#include "g4motion/algebra/pose.hpp"
 
 namespace {
 
@@ -360,6 +362,89 @@ TYPED_TEST(MultivectorTest, Printing) {
   EXPECT_EQ((M::blade(6, L(T(-1))) + M::scalar(L(T(3)))).to_string(), "3 - e12");
   EXPECT_EQ((M::blade(15, L::epsilon()) - M::blade(3, L::monomial(T(2), 1))).to_string(),
             "-2ε e01 + ε e0123");
+}
+
+// The product's dense fast paths (all-monomial operands, short exact series) against a plain
+// accumulation over blade pairs with Laurent add_product / sub_product: identical terms, valuations
+// and precisions, bit for bit.
+Multivector<double> reference_product(const Multivector<double>& a, const Multivector<double>& b) {
+  Multivector<double> r;
+  for (int i = 0; i < g4motion::kBladeCount; ++i) {
+    if (a[i].is_exact_zero()) continue;
+    for (int j = 0; j < g4motion::kBladeCount; ++j) {
+      if (b[j].is_exact_zero()) continue;
+      Laurent<double>& out = r[i ^ j];
+      if (g4motion::blade_product_sign(i, j) > 0) {
+        out.add_product(a[i], b[j], g4motion::blade_product_shift(i, j));
+      } else {
+        out.sub_product(a[i], b[j], g4motion::blade_product_shift(i, j));
+      }
+    }
+  }
+  return r;
+}
+
+void expect_identical(const Multivector<double>& x, const Multivector<double>& y) {
+  for (int m = 0; m < g4motion::kBladeCount; ++m) {
+    SCOPED_TRACE(g4motion::blade_name(m));
+    EXPECT_EQ(x[m].valuation(), y[m].valuation());
+    EXPECT_EQ(x[m].max_power(), y[m].max_power());
+    EXPECT_EQ(x[m].precision(), y[m].precision());
+    EXPECT_EQ(x[m].size(), y[m].size());
+    EXPECT_EQ(x[m].terms(), y[m].terms());  // exact comparison of the doubles
+  }
+}
+
+TEST(MultivectorFastProduct, PoseProductsEqualTheGenericAccumulation) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  auto random_pose = [&] {
+    g4motion::Vector3<double> r(u(rng), u(rng), u(rng)), axis(u(rng), u(rng), u(rng));
+    axis.normalize();
+    return g4motion::to_multivector(g4motion::Pose<double>::from_position_axis_angle(r, axis, u(rng)));
+  };
+  for (int k = 0; k < 200; ++k) {
+    const Multivector<double> a = random_pose(), b = random_pose();
+    expect_identical(a * b, reference_product(a, b));
+    expect_identical(a * a.reverse(), reference_product(a, a.reverse()));  // cancellations
+  }
+}
+
+TEST(MultivectorFastProduct, SparseMonomialProductsEqualTheGenericAccumulation) {
+  // Small integer coefficients (so sums cancel to exact zero), random blades, each operand's
+  // powers within base .. base + spread, base in [-3, 3] and spread 0..4 (spans up to 10, so the
+  // 4- and 8-wide tables and the generic path are all reached).
+  std::mt19937 rng(12);
+  std::uniform_int_distribution<int> coin(0, 2), coef(-3, 3), base(-3, 3), spread(0, 4);
+  auto random_sparse = [&](bool allow_series) {
+    Multivector<double> x;
+    const int lo = base(rng), s = spread(rng);
+    std::uniform_int_distribution<int> pw(lo, lo + s);
+    for (int m = 0; m < g4motion::kBladeCount; ++m) {
+      if (coin(rng) == 0) continue;
+      const int c = coef(rng);
+      if (c == 0) continue;
+      x[m] = Laurent<double>::monomial(c, pw(rng));
+      if (allow_series && coin(rng) == 0) x[m] += Laurent<double>::monomial(coef(rng), pw(rng));
+    }
+    return x;
+  };
+  for (int k = 0; k < 3000; ++k) {
+    const bool series = k % 3 == 2;
+    const Multivector<double> a = random_sparse(series), b = random_sparse(series);
+    expect_identical(a * b, reference_product(a, b));
+    expect_identical(b * a, reference_product(b, a));
+    expect_identical(a * (a + b), reference_product(a, a + b));
+  }
+  // Zero operands, and an inexact coefficient (generic path).
+  const Multivector<double> x = Multivector<double>::blade(3, Laurent<double>::monomial(2.0, 1)) +
+                                Multivector<double>::blade(6, Laurent<double>(1.5));
+  expect_identical(x * Multivector<double>(), reference_product(x, Multivector<double>()));
+  expect_identical(Multivector<double>() * x, reference_product(Multivector<double>(), x));
+  Multivector<double> y = x;
+  y[5] = Laurent<double>::big_o(2);
+  expect_identical(x * y, reference_product(x, y));
+  expect_identical(y * x, reference_product(y, x));
 }
 
 }  // namespace

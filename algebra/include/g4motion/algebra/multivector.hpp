@@ -140,6 +140,21 @@ class Multivector {
   // ---- geometric product (Section 2): e_A e_B = sign(A,B) · ε^{shift(A,B)} e_{A xor B} -----------
   friend Multivector operator*(const Multivector& a, const Multivector& b) { return product(a, b); }
   static Multivector product(const Multivector& a, const Multivector& b) {
+    if constexpr (std::is_trivially_copyable_v<T>) {
+      // Common case (e.g. products of poses): every coefficient of both operands is an exact zero
+      // or a single exact term. Accumulate in a dense stack table with no per-blade series logic.
+      MonoTerms ta, tb;
+      if (gather_monomials(a, ta) && gather_monomials(b, tb)) [[likely]] {
+        if (ta.n == 0 || tb.n == 0) return Multivector();
+        const long long lo = static_cast<long long>(ta.lo) + tb.lo - 1;
+        const long long hi = static_cast<long long>(ta.hi) + tb.hi;
+        if (lo > -static_cast<long long>(Scalar::kExact) && hi < Scalar::kExact) [[likely]] {
+          const long long span = hi - lo + 1;
+          if (span <= 4) [[likely]] return product_monomial<4>(ta, tb, static_cast<int>(lo));
+          if (span <= kFastSpan) return product_monomial<kFastSpan>(ta, tb, static_cast<int>(lo));
+        }
+      }
+    }
     // Gather the non-zero blades of each side (exact zeros are skipped) and the range of powers.
     std::array<int, kBladeCount> ia{}, ib{};
     int na = 0, nb = 0;
@@ -314,6 +329,115 @@ class Multivector {
     return t;
   }
   static constexpr int kFastSpan = 8;
+
+  // The non-zero blades of an operand whose coefficients are all exact zeros or exact monomials:
+  // mask, power and coefficient of each, the set of blades (bit m ⇔ blade m) and the power range.
+  struct MonoTerms {
+    int n = 0;
+    unsigned blades = 0;
+    int lo = Scalar::kExact, hi = -Scalar::kExact;
+    std::array<int, kBladeCount> mask;
+    std::array<int, kBladeCount> power;
+    std::array<T, kBladeCount> coef;
+  };
+  // False if some coefficient is inexact or has more than one term. (Unrolled over the blades.)
+  static bool gather_monomials(const Multivector& x, MonoTerms& t) {
+    return gather_monomials(x, t, std::make_integer_sequence<int, kBladeCount>{});
+  }
+  template <int... M>
+  static bool gather_monomials(const Multivector& x, MonoTerms& t, std::integer_sequence<int, M...>) {
+    int n = 0, lo = Scalar::kExact, hi = -Scalar::kExact;
+    unsigned blades = 0;
+    std::size_t bad = 0;
+    auto one = [&](const Scalar& c, int m) {
+      const std::size_t sz = c.c_.size();
+      bad |= static_cast<std::size_t>(c.prec_ ^ Scalar::kExact);
+      if (sz == 0) return;
+      bad |= sz ^ 1;
+      const std::size_t q = static_cast<std::size_t>(n++);
+      blades |= 1u << m;
+      t.mask[q] = m;
+      t.power[q] = c.val_;
+      t.coef[q] = c.c_.front();
+      lo = std::min(lo, c.val_);
+      hi = std::max(hi, c.val_);
+    };
+    (one(x.c_[static_cast<std::size_t>(M)], M), ...);
+    t.n = n;
+    t.blades = blades;
+    t.lo = lo;
+    t.hi = hi;
+    return bad == 0;
+  }
+
+  // Product of two all-monomial operands (both non-zero), result powers within lo .. lo+S−1.
+  // Row k of `acc` (stride S, a power of two) holds the coefficients of ε^lo .. ε^(lo+S−1) of
+  // blade k. The terms are summed in the same order (left blade, then right blade, ascending) as
+  // the generic paths; nothing is dropped, and each result row is trimmed of its zero ends.
+  template <int S>
+  static Multivector product_monomial(const MonoTerms& ta, const MonoTerms& tb, int lo) {
+    static_assert(S > 0 && (S & (S - 1)) == 0);
+    static constexpr std::array<T, kBladeCount * kBladeCount> kSignT = make_sign_table_t();
+    // Rows that can receive a term: blade parities add under the product (even·even, odd·odd →
+    // even; mixed → odd). Rows outside this set are never written and stay exact zeros.
+    constexpr unsigned kEven = 0x9669u, kOdd = 0x6996u;  // blades of even / odd grade
+    const bool ae = (ta.blades & kEven) != 0, ao = (ta.blades & kOdd) != 0;
+    const bool be = (tb.blades & kEven) != 0, bo = (tb.blades & kOdd) != 0;
+    const unsigned rows = (((ae && be) || (ao && bo)) ? kEven : 0u) | (((ae && bo) || (ao && be)) ? kOdd : 0u);
+    // Right operand: row offset of blade j's term in the table, (i ^ j)·S + (position in the row)
+    // = i·S ^ (j·S + position) since the position is < S; the position is (a power − ta.lo) +
+    // (b power − tb.lo) + 1 + shift, with the metric shift −1 when both blades contain e0.
+    std::array<std::ptrdiff_t, kBladeCount> bj, bcomb, bcomb_e0;
+    std::array<T, kBladeCount> bv;
+    const int nb = tb.n;
+    for (int w = 0; w < nb; ++w) {
+      const std::size_t q = static_cast<std::size_t>(w);
+      const int j = tb.mask[q];
+      const int pos = tb.power[q] - tb.lo + 1;
+      bj[q] = j;
+      bcomb[q] = j * S + pos;
+      bcomb_e0[q] = j * S + pos + blade_product_shift(1, j);
+      bv[q] = tb.coef[q];
+    }
+    std::array<T, kBladeCount * S> acc;
+    for (unsigned z = rows; z != 0; z &= z - 1) {
+      T* row = acc.data() + std::countr_zero(z) * S;
+      for (int x = 0; x < S; ++x) row[x] = T(0);
+    }
+    for (int u = 0; u < ta.n; ++u) {
+      const std::size_t p = static_cast<std::size_t>(u);
+      const int i = ta.mask[p];
+      const std::ptrdiff_t is = static_cast<std::ptrdiff_t>(i) * S;
+      const T av = ta.coef[p];
+      const T* sign_row = kSignT.data() + i * kBladeCount;
+      const std::ptrdiff_t* comb = (i & 1) ? bcomb_e0.data() : bcomb.data();
+      T* base = acc.data() + (ta.power[p] - ta.lo);
+      int w = 0;
+      for (; w + 1 < nb; w += 2) {  // unrolled by two; the order of the additions is unchanged
+        const std::size_t q = static_cast<std::size_t>(w);
+        base[is ^ comb[q]] += sign_row[bj[q]] * av * bv[q];
+        base[is ^ comb[q + 1]] += sign_row[bj[q + 1]] * av * bv[q + 1];
+      }
+      if (w < nb) {
+        const std::size_t q = static_cast<std::size_t>(w);
+        base[is ^ comb[q]] += sign_row[bj[q]] * av * bv[q];
+      }
+    }
+    Multivector r;
+    for (unsigned z = rows; z != 0; z &= z - 1) {
+      const int k = std::countr_zero(z);
+      const T* row = acc.data() + k * S;
+      unsigned nz = 0;  // bit x ⇔ row[x] != 0 (a −0 counts as zero)
+      for (int x = 0; x < S; ++x) nz |= static_cast<unsigned>(row[x] != T(0)) << x;
+      if (nz == 0) continue;
+      const int first = std::countr_zero(nz);
+      const int last = std::bit_width(nz) - 1;
+      Scalar& out = r.c_[static_cast<std::size_t>(k)];
+      out.val_ = lo + first;
+      for (int x = first; x <= last; ++x) out.c_.push_back(row[x]);
+    }
+    return r;
+  }
 
   // Dense accumulation for exact trivially-copyable coefficients: row k of `acc` (stride
   // kFastSpan) holds the coefficients of ε^lo .. ε^(lo+span−1) of blade k of the result.
