@@ -661,19 +661,32 @@ void require_even(const Multivector<T>& S, const char* who) {
 // S divided by the pseudoscalar square root λ of S̄S, so that S̄S = 1 + O(ε^precision). S̄S of an even
 // S is self-reverse and even, hence of the form α + βω; λ commutes with even elements and generates
 // the identity transform (Section 2), so the transform of S is unchanged.
+namespace multivector_detail {
+// The pseudoscalar square root λ = p + qω of S̄S and its inverse λ⁻¹ = (p − qω)/(p² − q²ε⁻¹), to
+// working precision wp.
 template <class T>
-Multivector<T> normalized(const Multivector<T>& S, int precision) {
-  multivector_detail::require_even(S, "normalized");
-  const int wp = multivector_detail::working_precision(S, precision);
+struct WeightRoot {
+  Laurent<T> p, q;
+  Multivector<T> inverse;
+};
+template <class T>
+WeightRoot<T> weight_root(const Multivector<T>& S, int wp) {
   const Multivector<T> n = S.reverse() * S;
-  const auto [p, q] = pseudoscalar_sqrt(n[0], n[kOmegaMask], wp);
-  // λ⁻¹ = (p − qω)/(p² − q²ε⁻¹).
+  auto [p, q] = pseudoscalar_sqrt(n[0], n[kOmegaMask], wp);
   Laurent<T> den = p * p;
   den.sub_product(q, q, -1);
   const Laurent<T> inv = den.inverse(wp);
   Multivector<T> lam_inv = Multivector<T>::scalar(p * inv);
   lam_inv[kOmegaMask] = -(q * inv);
-  return (S * lam_inv).truncated(precision);
+  return {std::move(p), std::move(q), std::move(lam_inv)};
+}
+}  // namespace multivector_detail
+
+template <class T>
+Multivector<T> normalized(const Multivector<T>& S, int precision) {
+  multivector_detail::require_even(S, "normalized");
+  const int wp = multivector_detail::working_precision(S, precision);
+  return (S * multivector_detail::weight_root(S, wp).inverse).truncated(precision);
 }
 
 template <class T>
@@ -691,14 +704,10 @@ template <class T>
 Decomposition<T> decompose(const Multivector<T>& S, int precision = 8) {
   multivector_detail::require_even(S, "decompose");
   const int wp = multivector_detail::working_precision(S, precision);
-  const Multivector<T> n = S.reverse() * S;
-  const auto [p, q] = pseudoscalar_sqrt(n[0], n[kOmegaMask], wp);
-  Laurent<T> den = p * p;
-  den.sub_product(q, q, -1);
-  const Laurent<T> inv = den.inverse(wp);
-  Multivector<T> mu_inv = Multivector<T>::scalar(p * inv);
-  mu_inv[kOmegaMask] = -(q * inv);
-  const Multivector<T> s1 = S * mu_inv;
+  const multivector_detail::WeightRoot<T> root = multivector_detail::weight_root(S, wp);
+  const Laurent<T>& p = root.p;
+  const Laurent<T>& q = root.q;
+  const Multivector<T> s1 = S * root.inverse;
   Multivector<T> qpart;  // the quaternion (e0-free) part: 1, e12, e13, e23
   for (int m : {0, 6, 10, 12}) qpart[m] = s1[m];
   const Laurent<T> qn = (qpart.reverse() * qpart)[0];
