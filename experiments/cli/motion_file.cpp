@@ -8,11 +8,6 @@
 
 namespace g4motion::cli {
 
-MotionFileError::MotionFileError(std::string pointer, const std::string& message)
-    : std::runtime_error((pointer.empty() ? std::string("(document)") : pointer) + ": " + message),
-      pointer_(std::move(pointer)),
-      message_(message) {}
-
 namespace {
 
 double number(const nlohmann::json& j, const std::string& ptr) {

@@ -8,6 +8,8 @@
 // and "metadata" (any JSON) are accepted and ignored; every other key is an error.
 #pragma once
 
+#include "json_field_error.hpp"
+
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -30,17 +32,10 @@ struct MotionFile {
   Vector3<double> reference_point = Vector3<double>::Zero();
 };
 
-/// A malformed motion file: pointer() is the JSON pointer of the offending field ("" for the
-/// whole document), what() is "<pointer>: <message>".
-class MotionFileError : public std::runtime_error {
+/// A malformed motion file (exit status 2), located by JSON pointer.
+class MotionFileError : public JsonFieldError {
  public:
-  MotionFileError(std::string pointer, const std::string& message);
-  const std::string& pointer() const noexcept { return pointer_; }
-  const std::string& message() const noexcept { return message_; }
-
- private:
-  std::string pointer_;
-  std::string message_;
+  using JsonFieldError::JsonFieldError;
 };
 
 /// The motion file could not be read or written (exit status 1, not 2).

@@ -6,11 +6,6 @@
 
 namespace g4motion::cli {
 
-SpecError::SpecError(std::string pointer, const std::string& message)
-    : std::runtime_error((pointer.empty() ? std::string("(document)") : pointer) + ": " + message),
-      pointer_(std::move(pointer)),
-      message_(message) {}
-
 namespace {
 
 using nlohmann::json;

@@ -9,6 +9,8 @@
 // normalized (a zero axis is allowed only with a zero angle). Unknown keys are errors.
 #pragma once
 
+#include "json_field_error.hpp"
+
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -27,17 +29,10 @@ struct SolveSpec {
   std::vector<fitting::PoseConstraint> poses;  ///< angles in radians, axes normalized
 };
 
-/// Invalid spec (exit status 2): pointer() is the JSON pointer of the field ("" for the whole
-/// document); what() is "<pointer>: <message>".
-class SpecError : public std::runtime_error {
+/// Invalid spec (exit status 2), located by JSON pointer.
+class SpecError : public JsonFieldError {
  public:
-  SpecError(std::string pointer, const std::string& message);
-  const std::string& pointer() const noexcept { return pointer_; }
-  const std::string& message() const noexcept { return message_; }
-
- private:
-  std::string pointer_;
-  std::string message_;
+  using JsonFieldError::JsonFieldError;
 };
 
 /// Parse JSON text (nesting deeper than 64 levels is refused); throws SpecError.
