@@ -85,13 +85,37 @@ TEST(Pose, ProductComposesLeftFactorFirst) {
   }
 }
 
-TEST(Pose, VectorizedProductEqualsTheWrittenOutProduct) {
-  std::mt19937_64 rng(33);
-  for (int trial = 0; trial < 1000; ++trial) {
-    const P a = random_element(rng), b = random_element(rng);
-    EXPECT_LT(max_abs_diff(a * b, P::product_generic(a, b)), 1e-14);
+#if G4MOTION_HAVE_VECTOR_EXTENSIONS
+// Every product kernel this processor can run against the written-out product: exactly on all 64
+// pairs of basis elements (which pins down every entry of the kernels' sign and permutation
+// tables), and to rounding on random general elements.
+TEST(Pose, EverySupportedProductKernelEqualsTheWrittenOutProduct) {
+  using detail::PoseProductKernel;
+  for (const PoseProductKernel kernel :
+       {PoseProductKernel::generic, PoseProductKernel::avx2_fma, PoseProductKernel::avx512}) {
+    if (!detail::pose_product_kernel_supported(kernel)) continue;
+    SCOPED_TRACE(static_cast<int>(kernel));
+    for (int k = 0; k < 8; ++k) {
+      for (int j = 0; j < 8; ++j) {
+        P a = P::zero(), b = P::zero();
+        a[k] = 1.0;
+        b[j] = 1.0;
+        EXPECT_EQ(max_abs_diff(P::product_with(kernel, a, b), P::product_generic(a, b)), 0.0)
+            << "basis pair " << k << ", " << j;
+      }
+    }
+    std::mt19937_64 rng(33);
+    for (int trial = 0; trial < 1000; ++trial) {
+      const P a = random_element(rng), b = random_element(rng);
+      EXPECT_LT(max_abs_diff(P::product_with(kernel, a, b), P::product_generic(a, b)), 1e-14);
+    }
   }
+  // operator* uses the best supported kernel.
+  const P a = P::from_position_axis_angle(V3(1, 2, 3), V3(0, 0.6, 0.8), 0.7);
+  const P b = P::from_position_axis_angle(V3(-2, 0.5, 1), V3(1, 0, 0), -1.1);
+  EXPECT_EQ(max_abs_diff(a * b, P::product_with(detail::best_pose_product_kernel(), a, b)), 0.0);
 }
+#endif
 
 TEST(Pose, ProductIsAssociativeAndReverseIsAnAntiAutomorphism) {
   std::mt19937_64 rng(3);

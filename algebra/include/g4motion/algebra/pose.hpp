@@ -34,6 +34,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#include <immintrin.h>
+#endif
+
 namespace g4motion {
 
 template <class T>
@@ -87,8 +91,10 @@ inline Vector3<T> qvec(const Quat<T>& a) {
 
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 #define G4MOTION_HAVE_VECTOR_EXTENSIONS 1
-// Four-lane double vectors for the pose product of doubles, compiled for AVX2/FMA and chosen at run
-// time when the processor has them (the rest of the build stays baseline x86-64). With a quaternion held as lanes [w x y z], the Hamilton product is
+// Kernels for the pose product of doubles, compiled for AVX2/FMA and for AVX-512F and chosen at
+// run time by what the processor has (the rest of the build stays baseline x86-64).
+//
+// AVX2/FMA: four-lane vectors. With a quaternion held as lanes [w x y z], the Hamilton product is
 //   q⊗r = q.w[r.w r.x r.y r.z] + q.x[−r.x r.w −r.z r.y] + q.y[−r.y r.z r.w −r.x]
 //       + q.z[−r.z −r.y r.x r.w].
 typedef double v4d __attribute__((vector_size(32)));
@@ -103,8 +109,8 @@ struct QuatOperand {
         pz(__builtin_shuffle(q, v4i{3, 2, 1, 0}) * v4d{-1, -1, 1, 1}) {}
 };
 // (Vectors are passed by reference only: by value they would change the ABI without AVX.)
-__attribute__((target("avx2,fma"), always_inline)) inline void quat_mul_add(const v4d& q, const QuatOperand& r, v4d& acc) {
-  acc += v4d{q[0], q[0], q[0], q[0]} * r.r + v4d{q[1], q[1], q[1], q[1]} * r.px +
+__attribute__((target("avx2,fma"), always_inline)) inline v4d quat_mul(const v4d& q, const QuatOperand& r) {
+  return v4d{q[0], q[0], q[0], q[0]} * r.r + v4d{q[1], q[1], q[1], q[1]} * r.px +
          v4d{q[2], q[2], q[2], q[2]} * r.py + v4d{q[3], q[3], q[3], q[3]} * r.pz;
 }
 /// out = a·b for poses of doubles in the paper's coefficient order (see Pose::product_generic):
@@ -122,19 +128,60 @@ __attribute__((target("avx2,fma"), noinline)) inline void product_double_avx2(co
   const v4d qd = __builtin_shuffle(al, ah, v4i{7, 1, 2, 3});
   const QuatOperand ba(__builtin_shuffle(bl, bh, v4i{0, 6, 5, 4}) * sign);
   const QuatOperand bd(__builtin_shuffle(bl, bh, v4i{7, 1, 2, 3}));
-  v4d real{0, 0, 0, 0}, dual{0, 0, 0, 0};
-  quat_mul_add(qa, ba, real);
-  quat_mul_add(qa, bd, dual);
-  quat_mul_add(qd, ba, dual);
+  const v4d real = quat_mul(qa, ba);
+  const v4d dual = quat_mul(qa, bd) + quat_mul(qd, ba);
   const v4d lo = __builtin_shuffle(real, dual, v4i{0, 5, 6, 7});
   const v4d hi = __builtin_shuffle(real, dual, v4i{3, 2, 1, 4}) * v4d{-1, 1, -1, 1};
   __builtin_memcpy(out, &lo, sizeof lo);
   __builtin_memcpy(out + 4, &hi, sizeof hi);
 }
-/// Whether the processor running this has AVX2 and FMA (checked once).
-inline bool cpu_has_avx2_fma() {
-  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return has;
+/// Lane i of a product-matrix column: index k selects a_k, k + 8 selects −a_k; lanes not in
+/// `nonzero` are 0.
+__attribute__((target("avx512f"), always_inline)) inline __m512d avx512_column(
+    const __m512d& pa, const __m512d& na, __mmask8 nonzero, long long i0, long long i1,
+    long long i2, long long i3, long long i4, long long i5, long long i6, long long i7) {
+  return _mm512_maskz_permutex2var_pd(nonzero, pa, _mm512_setr_epi64(i0, i1, i2, i3, i4, i5, i6, i7), na);
+}
+/// out = a·b for poses of doubles with AVX-512F: the product is bilinear, out = Σ_j b_j M(a)e_j,
+/// and every column M(a)e_j of its 8×8 matrix is a signed selection of a's coefficients (or 0).
+/// One two-source lane permutation of (a, −a) forms each column already in the output order, so
+/// the whole product is 7 permutations and 8 broadcast multiply-adds with no sign or output
+/// shuffles. The column tables are those of product_generic; the tests check all 64 basis pairs.
+__attribute__((target("avx512f"), noinline)) inline void product_double_avx512(const double* a,
+                                                                             const double* b,
+                                                                             double* out) {
+  const __m512d pa = _mm512_loadu_pd(a);
+  const __m512d na = _mm512_sub_pd(_mm512_setzero_pd(), pa);
+  // Two accumulators (columns 0–3 and 4–7) halve the dependent chain of multiply-adds.
+  __m512d acc0 = _mm512_mul_pd(pa, _mm512_set1_pd(b[0]));  // column of the scalar part: a itself
+  __m512d acc1 = _mm512_mul_pd(avx512_column(pa, na, 0xff, 12, 10, 1, 15, 0, 14, 5, 3), _mm512_set1_pd(b[4]));
+  acc0 = _mm512_fmadd_pd(avx512_column(pa, na, 0x8e, 0, 0, 12, 13, 0, 0, 0, 6), _mm512_set1_pd(b[1]), acc0);
+  acc1 = _mm512_fmadd_pd(avx512_column(pa, na, 0xff, 13, 11, 7, 1, 6, 0, 12, 10), _mm512_set1_pd(b[5]), acc1);
+  acc0 = _mm512_fmadd_pd(avx512_column(pa, na, 0x8e, 0, 4, 0, 14, 0, 0, 0, 13), _mm512_set1_pd(b[2]), acc0);
+  acc1 = _mm512_fmadd_pd(avx512_column(pa, na, 0xff, 14, 15, 11, 2, 13, 4, 0, 1), _mm512_set1_pd(b[6]), acc1);
+  acc0 = _mm512_fmadd_pd(avx512_column(pa, na, 0x8e, 0, 5, 6, 0, 0, 0, 0, 4), _mm512_set1_pd(b[3]), acc0);
+  acc1 = _mm512_fmadd_pd(avx512_column(pa, na, 0x8e, 0, 14, 5, 12, 0, 0, 0, 0), _mm512_set1_pd(b[7]), acc1);
+  _mm512_storeu_pd(out, _mm512_add_pd(acc0, acc1));
+}
+/// The implementations of the pose product of doubles.
+enum class PoseProductKernel { generic, avx2_fma, avx512 };
+/// Whether this processor (and its operating system) can run `kernel`.
+inline bool pose_product_kernel_supported(PoseProductKernel kernel) {
+  switch (kernel) {
+    case PoseProductKernel::generic: return true;
+    case PoseProductKernel::avx2_fma:
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case PoseProductKernel::avx512: return __builtin_cpu_supports("avx512f");
+  }
+  return false;
+}
+/// The fastest supported kernel, chosen once.
+inline PoseProductKernel best_pose_product_kernel() {
+  static const PoseProductKernel best =
+      pose_product_kernel_supported(PoseProductKernel::avx512)     ? PoseProductKernel::avx512
+      : pose_product_kernel_supported(PoseProductKernel::avx2_fma) ? PoseProductKernel::avx2_fma
+                                                                   : PoseProductKernel::generic;
+  return best;
 }
 #else
 #define G4MOTION_HAVE_VECTOR_EXTENSIONS 0
@@ -279,18 +326,34 @@ class Pose {
   friend Pose operator*(const Pose& a, const Pose& b) {
 #if G4MOTION_HAVE_VECTOR_EXTENSIONS
     if constexpr (std::is_same_v<T, double>) {
-      if (detail::cpu_has_avx2_fma()) {
-        Pose out{Uninitialized{}};
-        detail::product_double_avx2(a.c_.data(), b.c_.data(), out.c_.data());
-        return out;
-      }
-      return product_generic(a, b);
+      return product_with(detail::best_pose_product_kernel(), a, b);
     } else
 #endif
     {
       return product_generic(a, b);
     }
   }
+#if G4MOTION_HAVE_VECTOR_EXTENSIONS
+  /// The product of doubles by one particular kernel (which must be supported; see
+  /// detail::pose_product_kernel_supported). operator* uses the fastest one.
+  static Pose product_with(detail::PoseProductKernel kernel, const Pose& a, const Pose& b)
+    requires std::is_same_v<T, double>
+  {
+    Pose out{Uninitialized{}};  // one named result in every branch, so that it is elided
+    switch (kernel) {
+      case detail::PoseProductKernel::avx512:
+        detail::product_double_avx512(a.c_.data(), b.c_.data(), out.c_.data());
+        break;
+      case detail::PoseProductKernel::avx2_fma:
+        detail::product_double_avx2(a.c_.data(), b.c_.data(), out.c_.data());
+        break;
+      case detail::PoseProductKernel::generic:
+        out = product_generic(a, b);
+        break;
+    }
+    return out;
+  }
+#endif
   /// The same product written out coefficient by coefficient (any scalar type).
   static Pose product_generic(const Pose& a, const Pose& b) {
     const T& as = a.c_[0]; const T& at1 = a.c_[1]; const T& at2 = a.c_[2]; const T& at3 = a.c_[3];
