@@ -384,6 +384,21 @@ Multivector<double> reference_product(const Multivector<double>& a, const Multiv
   return r;
 }
 
+void expect_identical(const Multivector<double>& x, const Multivector<double>& y);
+
+// The product by every all-monomial kernel this processor supports (the scalar one always, the
+// AVX-512 one where available), each checked against the reference accumulation.
+void expect_every_kernel_matches_reference(const Multivector<double>& a, const Multivector<double>& b) {
+  using g4motion::detail::MultivectorProductKernel;
+  const Multivector<double> expected = reference_product(a, b);
+  for (const MultivectorProductKernel kernel : {MultivectorProductKernel::scalar, MultivectorProductKernel::avx512}) {
+    if (!g4motion::detail::multivector_product_kernel_supported(kernel)) continue;
+    SCOPED_TRACE(kernel == MultivectorProductKernel::scalar ? "scalar kernel" : "AVX-512 kernel");
+    expect_identical(Multivector<double>::product(a, b, kernel), expected);
+  }
+  expect_identical(a * b, expected);
+}
+
 void expect_identical(const Multivector<double>& x, const Multivector<double>& y) {
   for (int m = 0; m < g4motion::kBladeCount; ++m) {
     SCOPED_TRACE(g4motion::blade_name(m));
@@ -405,8 +420,13 @@ TEST(MultivectorFastProduct, PoseProductsEqualTheGenericAccumulation) {
   };
   for (int k = 0; k < 200; ++k) {
     const Multivector<double> a = random_pose(), b = random_pose();
-    expect_identical(a * b, reference_product(a, b));
-    expect_identical(a * a.reverse(), reference_product(a, a.reverse()));  // cancellations
+    expect_every_kernel_matches_reference(a, b);
+    expect_every_kernel_matches_reference(a, a.reverse());  // cancellations
+    // odd operands: a pose times a point (the 16-lane kernel)
+    const Multivector<double> p = g4motion::point<double>(Laurent<double>(1.0), Laurent<double>(u(rng)),
+                                                          Laurent<double>(u(rng)), Laurent<double>(u(rng)));
+    expect_every_kernel_matches_reference(a.reverse(), p);
+    expect_every_kernel_matches_reference(p, a);
   }
 }
 
@@ -432,19 +452,35 @@ TEST(MultivectorFastProduct, SparseMonomialProductsEqualTheGenericAccumulation) 
   for (int k = 0; k < 3000; ++k) {
     const bool series = k % 3 == 2;
     const Multivector<double> a = random_sparse(series), b = random_sparse(series);
-    expect_identical(a * b, reference_product(a, b));
-    expect_identical(b * a, reference_product(b, a));
-    expect_identical(a * (a + b), reference_product(a, a + b));
+    expect_every_kernel_matches_reference(a, b);
+    expect_every_kernel_matches_reference(b, a);
+    expect_every_kernel_matches_reference(a, a + b);
+    expect_every_kernel_matches_reference(a.even(), b.even());  // the 8-lane (even) kernel
   }
   // Zero operands, and an inexact coefficient (generic path).
   const Multivector<double> x = Multivector<double>::blade(3, Laurent<double>::monomial(2.0, 1)) +
                                 Multivector<double>::blade(6, Laurent<double>(1.5));
-  expect_identical(x * Multivector<double>(), reference_product(x, Multivector<double>()));
-  expect_identical(Multivector<double>() * x, reference_product(Multivector<double>(), x));
+  expect_every_kernel_matches_reference(x, Multivector<double>());
+  expect_every_kernel_matches_reference(Multivector<double>(), x);
   Multivector<double> y = x;
   y[5] = Laurent<double>::big_o(2);
-  expect_identical(x * y, reference_product(x, y));
-  expect_identical(y * x, reference_product(y, x));
+  expect_every_kernel_matches_reference(x, y);
+  expect_every_kernel_matches_reference(y, x);
+  // A coefficient moved to the heap and shrunk back to one term is still read correctly (the
+  // vectorized kernel declines it).
+  Multivector<double> z = x;
+  z[6] += Laurent<double>::monomial(1.0, 3) + Laurent<double>::monomial(1.0, 5);
+  z[6] -= Laurent<double>::monomial(1.0, 3) + Laurent<double>::monomial(1.0, 5);
+  ASSERT_EQ(z[6].size(), 1u);
+  expect_every_kernel_matches_reference(z, x);
+  expect_every_kernel_matches_reference(x, z);
+  // A product whose scalar part has more terms than fit inline, ε⁻¹ + 1 + ε² (from e0², 1², (εe1)²):
+  // the vectorized kernel declines it.
+  const Multivector<double> w = Multivector<double>::blade(0, Laurent<double>(1.0)) +
+                                Multivector<double>::blade(1, Laurent<double>(1.0)) +
+                                Multivector<double>::blade(2, Laurent<double>::monomial(1.0, 1));
+  ASSERT_EQ((w * w)[0].size(), 4u);
+  expect_every_kernel_matches_reference(w, w);
 }
 
 }  // namespace

@@ -8,8 +8,9 @@
 // inverse, division and square root are computed to a requested absolute precision N.
 //
 // Storage is dense from the valuation in an inline small buffer (no heap allocation for series of up
-// to 4 terms), and leading/trailing zero terms are always trimmed, so valuation() is the true
-// valuation of the known part.
+// to 2 terms over double — a Laurent<double> is 32 bytes — or 4 terms over other coefficient types),
+// and leading/trailing zero terms are always trimmed, so valuation() is the true valuation of the
+// known part.
 //
 // Works for T = double, boost::multiprecision::cpp_bin_float_50 and cpp_rational (and any field type
 // with the usual arithmetic, comparisons with 0, and sqrt found by ADL for floating types).
@@ -18,6 +19,7 @@
 #include <algorithm>
 #include <charconv>
 #include <concepts>
+#include <cstdint>
 #include <cstring>
 #include <new>
 #include <cstddef>
@@ -134,17 +136,22 @@ inline std::string epsilon_power(int p) {
 
 // Inline small-buffer storage for trivially copyable coefficients (double, float): N elements in
 // place, heap only beyond that. Implements the subset of the vector interface Laurent uses; other
-// coefficient types use boost::container::small_vector.
+// coefficient types use boost::container::small_vector. Compact: the inline elements share their
+// storage with the heap pointer (the heap is in use exactly when capacity > N), and size and
+// capacity are 32-bit, so that a Laurent<double> with N = 2 is 32 bytes (multivector.hpp reads
+// series in that form).
 template <class T, std::size_t N>
 class TrivialSmallVector {
   static_assert(std::is_trivially_copyable_v<T>);
+  static_assert(N >= 1 && N < (std::size_t{1} << 31));
 
  public:
   using value_type = T;
   using iterator = T*;
   using const_iterator = const T*;
+  static constexpr std::size_t kInlineCapacity = N;
 
-  TrivialSmallVector() = default;
+  TrivialSmallVector() noexcept {}
   TrivialSmallVector(const TrivialSmallVector& o) { copy_from(o); }
   TrivialSmallVector(TrivialSmallVector&& o) noexcept { move_from(o); }
   TrivialSmallVector& operator=(const TrivialSmallVector& o) {
@@ -163,11 +170,20 @@ class TrivialSmallVector {
     }
     return *this;
   }
-  ~TrivialSmallVector() { release(); }
+  ~TrivialSmallVector() {
+    if (on_heap()) ::operator delete(store_.heap);
+  }
 
-  T* data() { return heap_ ? heap_ : inline_; }
-  const T* data() const { return heap_ ? heap_ : inline_; }
+  bool on_heap() const { return cap_ > N; }
+  // Whether size and capacity sit at these byte offsets (vectorized readers rely on the layout).
+  static constexpr bool layout_is(std::size_t size_offset, std::size_t capacity_offset) {
+    return offsetof(TrivialSmallVector, store_) == 0 && offsetof(TrivialSmallVector, size_) == size_offset &&
+           offsetof(TrivialSmallVector, cap_) == capacity_offset;
+  }
+  T* data() { return on_heap() ? store_.heap : store_.inline_elements; }
+  const T* data() const { return on_heap() ? store_.heap : store_.inline_elements; }
   std::size_t size() const { return size_; }
+  std::size_t capacity() const { return cap_; }
   bool empty() const { return size_ == 0; }
   T& operator[](std::size_t i) { return data()[i]; }
   const T& operator[](std::size_t i) const { return data()[i]; }
@@ -182,18 +198,19 @@ class TrivialSmallVector {
 
   void reserve(std::size_t n) {
     if (n <= cap_) return;
-    std::size_t cap = std::max<std::size_t>(n, 2 * cap_);
+    if (n > kMaxSize) throw std::length_error("Laurent: too many coefficients");
+    const std::size_t cap = std::min<std::size_t>(std::max<std::size_t>(n, 2 * std::size_t{cap_}), kMaxSize);
     T* p = static_cast<T*>(::operator new(cap * sizeof(T)));
     std::memcpy(p, data(), size_ * sizeof(T));
-    if (heap_) ::operator delete(heap_);
-    heap_ = p;
-    cap_ = cap;
+    if (on_heap()) ::operator delete(store_.heap);
+    store_.heap = p;
+    cap_ = static_cast<std::uint32_t>(cap);
   }
   void clear() { size_ = 0; }
   void push_back(const T& v) {
     if (size_ == cap_) {
       const T copy = v;
-      reserve(size_ + 1);
+      reserve(std::size_t{size_} + 1);
       data()[size_++] = copy;
       return;
     }
@@ -203,7 +220,7 @@ class TrivialSmallVector {
   void resize(std::size_t n, const T& v = T()) {
     reserve(n);
     for (std::size_t i = size_; i < n; ++i) data()[i] = v;
-    size_ = n;
+    size_ = static_cast<std::uint32_t>(n);
   }
   void assign(std::size_t n, const T& v) {
     size_ = 0;
@@ -214,29 +231,30 @@ class TrivialSmallVector {
     size_ = 0;
     reserve(n);
     std::memcpy(data(), first, n * sizeof(T));
-    size_ = n;
+    size_ = static_cast<std::uint32_t>(n);
   }
   // Insert n copies of v (or one v) at the front.
   void insert(T* pos, std::size_t n, const T& v) {
     const std::size_t at = static_cast<std::size_t>(pos - data());
     const T copy = v;
-    reserve(size_ + n);
+    reserve(std::size_t{size_} + n);
     T* d = data();
     std::memmove(d + at + n, d + at, (size_ - at) * sizeof(T));
     for (std::size_t i = 0; i < n; ++i) d[at + i] = copy;
-    size_ += n;
+    size_ += static_cast<std::uint32_t>(n);
   }
   void insert(T* pos, const T& v) { insert(pos, 1, v); }
   void erase(T* first, T* last) {
     T* d = data();
     std::memmove(first, last, static_cast<std::size_t>(d + size_ - last) * sizeof(T));
-    size_ -= static_cast<std::size_t>(last - first);
+    size_ -= static_cast<std::uint32_t>(last - first);
   }
 
  private:
+  static constexpr std::size_t kMaxSize = std::numeric_limits<std::uint32_t>::max() / 2;
   void release() {
-    if (heap_) ::operator delete(heap_);
-    heap_ = nullptr;
+    if (on_heap()) ::operator delete(store_.heap);
+    store_.heap = nullptr;
     cap_ = N;
     size_ = 0;
   }
@@ -246,23 +264,25 @@ class TrivialSmallVector {
     size_ = o.size_;
   }
   void move_from(TrivialSmallVector& o) {
-    if (o.heap_) {
-      heap_ = o.heap_;
+    if (o.on_heap()) {
+      store_.heap = o.store_.heap;
       cap_ = o.cap_;
       size_ = o.size_;
-      o.heap_ = nullptr;
+      o.store_.heap = nullptr;
       o.cap_ = N;
       o.size_ = 0;
     } else {
-      std::memcpy(inline_, o.inline_, o.size_ * sizeof(T));
+      std::memcpy(store_.inline_elements, o.store_.inline_elements, o.size_ * sizeof(T));
       size_ = o.size_;
     }
   }
 
-  T* heap_ = nullptr;
-  std::size_t size_ = 0;
-  std::size_t cap_ = N;
-  T inline_[N];
+  union Store {
+    T inline_elements[N];
+    T* heap;
+  } store_{};  // zero-initialized, so that no byte of a fresh vector is indeterminate
+  std::uint32_t size_ = 0;
+  std::uint32_t cap_ = N;
 };
 
 template <class T, std::size_t N>
@@ -624,6 +644,18 @@ class Laurent {
  private:
   template <class>
   friend class Laurent;
+  // The byte layout of a Laurent<double> that the vectorized multivector product reads
+  // (multivector.hpp): coefficients (or the heap pointer) in bytes 0–15, then the 32-bit size,
+  // capacity, valuation and precision.
+  static constexpr bool has_vector_layout() {
+    if constexpr (std::is_same_v<T, double>) {
+      return offsetof(Laurent, c_) == 0 && decltype(c_)::kInlineCapacity == 2 && decltype(c_)::layout_is(16, 20) &&
+             offsetof(Laurent, val_) == 24 && offsetof(Laurent, prec_) == 28 && sizeof(Laurent) == 32 &&
+             sizeof(int) == 4;
+    } else {
+      return false;
+    }
+  }
   template <class>
   friend class Multivector;
 
@@ -783,7 +815,9 @@ class Laurent {
     return *this;
   }
 
-  laurent_detail::SmallVector<T, 4> c_;
+  // Two inline terms for trivially copyable coefficients (Laurent<double> is 32 bytes; products
+  // of poses have at most two terms per blade), four otherwise.
+  laurent_detail::SmallVector<T, std::is_trivially_copyable_v<T> ? 2 : 4> c_;
   int val_ = 0;  // power of c_[0] (meaningful only when c_ is non-empty)
   int prec_ = kExact;
 };

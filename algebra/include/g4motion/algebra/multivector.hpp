@@ -18,6 +18,9 @@
 #include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -25,6 +28,7 @@
 #include <utility>
 
 #include "g4motion/algebra/laurent.hpp"
+#include "g4motion/algebra/simd.hpp"
 
 namespace g4motion {
 
@@ -61,6 +65,297 @@ inline std::string blade_name(int mask) {
 // e03, e12, e13, e23, e012, e013, e023, e123, e0123) — the order in which the paper prints poses.
 inline constexpr std::array<int, kBladeCount> kBladePrintOrder = {
     0, 1, 2, 4, 8, 3, 5, 9, 6, 10, 12, 7, 11, 13, 14, 15};
+
+// ---- the all-monomial product of doubles, vectorized over the blades --------------------------
+// Products of poses (and of most elements met in the paper) have operands whose every coefficient
+// is an exact zero or a single exact term. For doubles such a product is formed with vectors over
+// the blades: for each left blade e_i, the lane of result blade k receives sign(i, i^k) a_i b_(i^k)
+// at the power p_i + p_(i^k) + shift(i, i^k) — the right operand permuted by k ↦ i^k. When both
+// operands are even (poses) the product stays even and 8 lanes suffice; otherwise 16. The terms
+// of each result coefficient are summed in the same order (ascending left blade) as the scalar
+// paths, so every kernel gives the same doubles, bit for bit (tests/algebra/multivector_test.cpp).
+namespace detail {
+
+/// The implementations of the all-monomial multivector product of doubles.
+enum class MultivectorProductKernel { scalar, avx512 };
+
+inline bool multivector_product_kernel_supported(MultivectorProductKernel kernel) {
+  return kernel == MultivectorProductKernel::scalar || cpu_has_avx512f();
+}
+inline MultivectorProductKernel best_multivector_product_kernel() {
+  return cpu_has_avx512f() ? MultivectorProductKernel::avx512 : MultivectorProductKernel::scalar;
+}
+
+/// The blades of even grade (the even subalgebra, where poses live), ascending, and their set.
+inline constexpr std::array<int, 8> kEvenBlades = {0, 3, 5, 6, 9, 10, 12, 15};
+inline constexpr unsigned kEvenBladeSet = 0x9669u;
+
+/// sign(i, i^k) at [16 i + k]: the sign of the term e_i e_(i^k) that lands on blade k.
+inline constexpr std::array<double, kBladeCount * kBladeCount> kXorProductSign = [] {
+  std::array<double, kBladeCount * kBladeCount> t{};
+  for (int i = 0; i < kBladeCount; ++i) {
+    for (int k = 0; k < kBladeCount; ++k) t[static_cast<std::size_t>(16 * i + k)] = blade_product_sign(i, i ^ k);
+  }
+  return t;
+}();
+/// The same over the even lanes: at [8 e + l], for i = kEvenBlades[e] and k = kEvenBlades[l], the
+/// lane of blade i ^ k and sign(i, i ^ k).
+inline constexpr std::array<long long, 64> kEvenXorLane = [] {
+  std::array<long long, 64> t{};
+  for (int e = 0; e < 8; ++e) {
+    for (int l = 0; l < 8; ++l) {
+      const int j = kEvenBlades[static_cast<std::size_t>(e)] ^ kEvenBlades[static_cast<std::size_t>(l)];
+      for (int q = 0; q < 8; ++q) {
+        if (kEvenBlades[static_cast<std::size_t>(q)] == j) t[static_cast<std::size_t>(8 * e + l)] = q;
+      }
+    }
+  }
+  return t;
+}();
+inline constexpr std::array<double, 64> kEvenXorSign = [] {
+  std::array<double, 64> t{};
+  for (int e = 0; e < 8; ++e) {
+    for (int l = 0; l < 8; ++l) {
+      const int i = kEvenBlades[static_cast<std::size_t>(e)];
+      t[static_cast<std::size_t>(8 * e + l)] = blade_product_sign(i, i ^ kEvenBlades[static_cast<std::size_t>(l)]);
+    }
+  }
+  return t;
+}();
+
+#if G4MOTION_HAVE_VECTOR_EXTENSIONS
+// The kernel reads and writes the 16 series of a Multivector<double> in place, in the layout of
+// Laurent::has_vector_layout: 32 bytes per series — qword 0 and 1 the inline coefficients (or the
+// heap pointer), qword 2 = size | capacity << 32, qword 3 = valuation | precision << 32.
+inline constexpr int kAbsentPower = 1 << 20;  // never within the four powers of a product
+inline constexpr long long kExactPrecisionQword = static_cast<long long>(std::numeric_limits<int>::max()) << 32;
+inline constexpr long long kInlineCapacityQword = 2LL << 32;
+
+/// An all-monomial operand, dense over the 16 blades: coefficient (0 if absent) and power relative
+/// to the operand's lowest, `lo` (kAbsentPower if absent).
+struct DenseMonomialsAvx512 {
+  __m512d coef_lo, coef_hi;  // blades 0–7, 8–15
+  __m512i power;
+  __mmask16 present;
+  int lo, hi;
+};
+// (Every field is assigned on every path that returns true; GCC 12 cannot see that.)
+
+/// The minimum (or maximum) of 16 int32 lanes, by butterfly shuffles (in GCC's vector extensions:
+/// GCC 12's _mm512_reduce_* and _mm512_min_epi32 read an undefined vector and trip
+/// -Wmaybe-uninitialized).
+template <bool kMax>
+__attribute__((target("avx512f"), always_inline)) inline int reduce_epi32_avx512(__m512i x) {
+  typedef int v16si __attribute__((vector_size(64)));
+  v16si v = reinterpret_cast<v16si>(x);
+  const auto step = [&v](const v16si& other) __attribute__((always_inline)) {
+    v = kMax ? (v > other ? v : other) : (v < other ? v : other);
+  };
+  step(__builtin_shuffle(v, v16si{8, 9, 10, 11, 12, 13, 14, 15, 0, 1, 2, 3, 4, 5, 6, 7}));
+  step(__builtin_shuffle(v, v16si{4, 5, 6, 7, 0, 1, 2, 3, 12, 13, 14, 15, 8, 9, 10, 11}));
+  step(__builtin_shuffle(v, v16si{2, 3, 0, 1, 6, 7, 4, 5, 10, 11, 8, 9, 14, 15, 12, 13}));
+  step(__builtin_shuffle(v, v16si{1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14}));
+  return v[0];
+}
+
+/// Reads the 16 series of a multivector into dense form. False unless every coefficient is an
+/// exact zero or one exact inline term and the powers are within lo .. lo + 3.
+__attribute__((target("avx512f"), always_inline)) inline bool load_dense_monomials_avx512(
+    const unsigned char* series, DenseMonomialsAvx512& d) {
+  __m512i z[8];
+  for (int j = 0; j < 8; ++j) z[j] = _mm512_loadu_si512(series + 64 * j);  // series 2j, 2j + 1
+  // Qwords of series s within z[2q], z[2q + 1]: 4(s − 4q) + field.
+  const __m512i first_and_sizes = _mm512_setr_epi64(0, 4, 8, 12, 2, 6, 10, 14);
+  const __m512i powers = _mm512_setr_epi64(3, 7, 11, 15, 3, 7, 11, 15);
+  __m512i fs[4], vp[4];  // series 4q .. 4q + 3
+  for (int q = 0; q < 4; ++q) {
+    fs[q] = _mm512_permutex2var_epi64(z[2 * q], first_and_sizes, z[2 * q + 1]);
+    vp[q] = _mm512_permutex2var_epi64(z[2 * q], powers, z[2 * q + 1]);
+  }
+  const __m512i low_halves = _mm512_setr_epi64(0, 1, 2, 3, 8, 9, 10, 11);
+  const __m512i high_halves = _mm512_setr_epi64(4, 5, 6, 7, 12, 13, 14, 15);
+  const __m512i first_lo = _mm512_permutex2var_epi64(fs[0], low_halves, fs[1]);
+  const __m512i first_hi = _mm512_permutex2var_epi64(fs[2], low_halves, fs[3]);
+  const __m512i sc_lo = _mm512_permutex2var_epi64(fs[0], high_halves, fs[1]);
+  const __m512i sc_hi = _mm512_permutex2var_epi64(fs[2], high_halves, fs[3]);
+  const __m512i vp_lo = _mm512_permutex2var_epi64(vp[0], low_halves, vp[1]);
+  const __m512i vp_hi = _mm512_permutex2var_epi64(vp[2], low_halves, vp[3]);
+  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
+  const __m512i size = _mm512_permutex2var_epi32(sc_lo, even, sc_hi);
+  const __m512i capacity = _mm512_permutex2var_epi32(sc_lo, odd, sc_hi);
+  const __m512i valuation = _mm512_permutex2var_epi32(vp_lo, even, vp_hi);
+  const __m512i precision = _mm512_permutex2var_epi32(vp_lo, odd, vp_hi);
+  const __mmask16 bad = _mm512_cmpneq_epi32_mask(precision, _mm512_set1_epi32(std::numeric_limits<int>::max())) |
+                        _mm512_cmpgt_epu32_mask(size, _mm512_set1_epi32(1)) |
+                        _mm512_cmpneq_epi32_mask(capacity, _mm512_set1_epi32(2));
+  if (bad != 0) return false;
+  const __mmask16 present = _mm512_test_epi32_mask(size, size);
+  d.present = present;
+  if (present == 0) return true;
+  d.lo = reduce_epi32_avx512<false>(_mm512_mask_mov_epi32(_mm512_set1_epi32(std::numeric_limits<int>::max()), present, valuation));
+  d.hi = reduce_epi32_avx512<true>(_mm512_mask_mov_epi32(_mm512_set1_epi32(std::numeric_limits<int>::min()), present, valuation));
+  if (static_cast<long long>(d.hi) - d.lo > 3) return false;
+  d.power = _mm512_mask_sub_epi32(_mm512_set1_epi32(kAbsentPower), present, valuation, _mm512_set1_epi32(d.lo));
+  d.coef_lo = _mm512_maskz_mov_pd(static_cast<__mmask8>(present), _mm512_castsi512_pd(first_lo));
+  d.coef_hi = _mm512_maskz_mov_pd(static_cast<__mmask8>(present >> 8), _mm512_castsi512_pd(first_hi));
+  return true;
+}
+
+/// The series records (coefficients, size | capacity, valuation | precision) of eight result
+/// lanes whose coefficients of ε^(lo + p) are acc[p]: each lane trimmed of its zero ends (a −0
+/// counts as zero). False if a lane would need more than two terms (then nothing is written).
+/// rec[r] receives the records of lanes 2r and 2r + 1.
+__attribute__((target("avx512f"), always_inline)) inline bool series_records_avx512(const __m512d (&acc)[4], int lo,
+                                                                                 __m512i (&rec)[4]) {
+  __mmask8 nz[4];
+  for (int p = 0; p < 4; ++p) nz[p] = _mm512_cmp_pd_mask(acc[p], _mm512_setzero_pd(), _CMP_NEQ_UQ);
+  // first[p]: lanes whose lowest non-zero power is lo + p; two: lanes with exactly two terms.
+  const __mmask8 first0 = nz[0], first1 = nz[1] & ~nz[0], first2 = nz[2] & ~(nz[0] | nz[1]);
+  const __mmask8 first3 = nz[3] & ~(nz[0] | nz[1] | nz[2]);
+  if (((first0 & (nz[2] | nz[3])) | (first1 & nz[3])) != 0) return false;
+  const __mmask8 two = (first0 & nz[1]) | (first1 & nz[2]) | (first2 & nz[3]);
+  const __mmask8 present = nz[0] | nz[1] | nz[2] | nz[3];
+  __m512d c0 = _mm512_maskz_mov_pd(first0, acc[0]);
+  c0 = _mm512_mask_mov_pd(c0, first1, acc[1]);
+  c0 = _mm512_mask_mov_pd(c0, first2, acc[2]);
+  c0 = _mm512_mask_mov_pd(c0, first3, acc[3]);
+  __m512d c1 = _mm512_maskz_mov_pd(two & first0, acc[1]);
+  c1 = _mm512_mask_mov_pd(c1, two & first1, acc[2]);
+  c1 = _mm512_mask_mov_pd(c1, two & first2, acc[3]);
+  const __m512i one = _mm512_set1_epi64(1);
+  __m512i sc = _mm512_set1_epi64(kInlineCapacityQword);
+  sc = _mm512_mask_add_epi64(sc, present, sc, one);
+  sc = _mm512_mask_add_epi64(sc, two, sc, one);
+  __m512i valuation = _mm512_set1_epi64(lo);
+  valuation = _mm512_mask_add_epi64(valuation, first1, valuation, one);
+  valuation = _mm512_mask_add_epi64(valuation, first2, valuation, _mm512_set1_epi64(2));
+  valuation = _mm512_mask_add_epi64(valuation, first3, valuation, _mm512_set1_epi64(3));
+  const __m512i vp = _mm512_or_si512(_mm512_maskz_and_epi64(present, valuation, _mm512_set1_epi64(0xffffffffLL)),
+                                     _mm512_set1_epi64(kExactPrecisionQword));
+  // Interleave the four fields lane by lane: rec[r] = [c0 c1 sc vp] of lane 2r, then of 2r + 1.
+  const __m512i coef_a = _mm512_permutex2var_epi64(_mm512_castpd_si512(c0), _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11), _mm512_castpd_si512(c1));
+  const __m512i coef_b = _mm512_permutex2var_epi64(_mm512_castpd_si512(c0), _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15), _mm512_castpd_si512(c1));
+  const __m512i meta_a = _mm512_permutex2var_epi64(sc, _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11), vp);
+  const __m512i meta_b = _mm512_permutex2var_epi64(sc, _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15), vp);
+  const __m512i first_pair = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11);
+  const __m512i second_pair = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
+  rec[0] = _mm512_permutex2var_epi64(coef_a, first_pair, meta_a);
+  rec[1] = _mm512_permutex2var_epi64(coef_a, second_pair, meta_a);
+  rec[2] = _mm512_permutex2var_epi64(coef_b, first_pair, meta_b);
+  rec[3] = _mm512_permutex2var_epi64(coef_b, second_pair, meta_b);
+  return true;
+}
+
+/// result = a b for multivectors of doubles whose coefficients are all exact zeros or single exact
+/// inline terms (see load_dense_monomials_avx512), with the result powers within four: writes the
+/// 16 series records of `result` (which must hold 16 fresh, inline series) and returns true.
+/// Returns false, writing nothing, when the operands do not qualify; the caller then takes a
+/// scalar path.
+__attribute__((target("avx512f"))) inline bool monomial_product_avx512(const unsigned char* a_series,
+                                                                      const unsigned char* b_series,
+                                                                      unsigned char* result) {
+  DenseMonomialsAvx512 a{_mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_si512(), 0, 0, 0};
+  DenseMonomialsAvx512 b = a;
+  if (!load_dense_monomials_avx512(a_series, a) || !load_dense_monomials_avx512(b_series, b)) return false;
+  if (a.present == 0 || b.present == 0) return true;  // the fresh result is the zero it should be
+  const long long lo = static_cast<long long>(a.lo) + b.lo - 1, hi = static_cast<long long>(a.hi) + b.hi;
+  if (lo <= -static_cast<long long>(std::numeric_limits<int>::max()) ||
+      hi >= std::numeric_limits<int>::max() || hi - lo >= 4) {
+    return false;
+  }
+  // The record of an exact zero series, in both halves of a vector.
+  const __m512i zero_records = _mm512_setr_epi64(0, 0, kInlineCapacityQword, kExactPrecisionQword, 0, 0,
+                                                 kInlineCapacityQword, kExactPrecisionQword);
+  if (((a.present | b.present) & ~kEvenBladeSet) == 0) {
+    // Both operands even: 8 lanes, lane l for blade kEvenBlades[l].
+    const __m512i even_of_16 = _mm512_setr_epi64(0, 3, 5, 6, 9, 10, 12, 15);
+    const __m512d b_coef = _mm512_permutex2var_pd(b.coef_lo, even_of_16, b.coef_hi);
+    // (relative powers are non-negative, so widening to 64 bits is interleaving with zeros)
+    const __m512i b_power = _mm512_permutex2var_epi32(
+        b.power, _mm512_setr_epi32(0, 16, 3, 16, 5, 16, 6, 16, 9, 16, 10, 16, 12, 16, 15, 16), _mm512_setzero_si512());
+    __m512d acc[4];
+    for (auto& row : acc) row = _mm512_setzero_pd();
+    for (int e = 0; e < 8; ++e) {
+      const int i = kEvenBlades[static_cast<std::size_t>(e)];
+      if (((a.present >> i) & 1u) == 0) continue;
+      const __m512i lane = _mm512_loadu_si512(kEvenXorLane.data() + 8 * e);
+      const __m512d bj = _mm512_maskz_permutexvar_pd(0xff, lane, b_coef);
+      // a's coefficient and valuation of blade i straight from its series record
+      double ai;
+      int ai_valuation;
+      std::memcpy(&ai, a_series + 32 * i, sizeof ai);
+      std::memcpy(&ai_valuation, a_series + 32 * i + 24, sizeof ai_valuation);
+      __m512i power = _mm512_add_epi64(_mm512_maskz_permutexvar_epi64(0xff, lane, b_power),
+                                       _mm512_set1_epi64(static_cast<long long>(ai_valuation) - a.lo + 1));
+      if (i & 1) {  // e0 in e_i and in e_j for the lanes whose blade has no e0: e0² = ε⁻¹
+        power = _mm512_mask_sub_epi64(power, 0x69, power, _mm512_set1_epi64(1));
+      }
+      const __m512d t = _mm512_mul_pd(_mm512_mul_pd(_mm512_loadu_pd(kEvenXorSign.data() + 8 * e), _mm512_set1_pd(ai)), bj);
+      for (int p = 0; p < 4; ++p) {
+        acc[p] = _mm512_mask_add_pd(acc[p], _mm512_cmpeq_epi64_mask(power, _mm512_set1_epi64(p)), acc[p], t);
+      }
+    }
+    __m512i rec[4];
+    if (!series_records_avx512(acc, static_cast<int>(lo), rec)) return false;
+    // Output vector q holds blades 2q, 2q + 1: the record of kEvenBlades[q] (lane q, in rec[q / 2]
+    // half q % 2) goes to half kEvenBlades[q] % 2; the other half is a zero series.
+    const __m512i keep_low_in_low = _mm512_setr_epi64(0, 1, 2, 3, 12, 13, 14, 15);
+    const __m512i low_to_high = _mm512_setr_epi64(8, 9, 10, 11, 0, 1, 2, 3);
+    const __m512i high_to_low = _mm512_setr_epi64(4, 5, 6, 7, 12, 13, 14, 15);
+    const __m512i keep_high_in_high = _mm512_setr_epi64(8, 9, 10, 11, 4, 5, 6, 7);
+    for (int q = 0; q < 8; ++q) {
+      const bool from_high = q % 2 != 0, to_high = kEvenBlades[static_cast<std::size_t>(q)] % 2 != 0;
+      const __m512i idx = from_high ? (to_high ? keep_high_in_high : high_to_low)
+                                    : (to_high ? low_to_high : keep_low_in_low);
+      _mm512_storeu_si512(result + 64 * q, _mm512_permutex2var_epi64(rec[q / 2], idx, zero_records));
+    }
+    return true;
+  }
+  // General operands: 16 lanes, two vectors per power.
+  const __m512i a_power_plus_one = _mm512_add_epi32(a.power, _mm512_set1_epi32(1));
+  const __m512i lanes_lo = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m512i lanes_hi = _mm512_setr_epi64(8, 9, 10, 11, 12, 13, 14, 15);
+  const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  __m512d acc_lo[4], acc_hi[4];
+  for (int p = 0; p < 4; ++p) acc_lo[p] = acc_hi[p] = _mm512_setzero_pd();
+  for (unsigned z = a.present; z != 0; z &= z - 1) {
+    const int i = std::countr_zero(z);
+    // b_(i^k) in lane k, and the power of the term: a's + b's + 1 (lo's offset) + the metric shift.
+    const __m512i i64 = _mm512_set1_epi64(i);
+    const __m512d bj_lo = _mm512_permutex2var_pd(b.coef_lo, _mm512_xor_si512(lanes_lo, i64), b.coef_hi);
+    const __m512d bj_hi = _mm512_permutex2var_pd(b.coef_lo, _mm512_xor_si512(lanes_hi, i64), b.coef_hi);
+    // (zero-masked permutations: GCC 12 warns on the undefined source of the plain ones)
+    const __m512i i32 = _mm512_set1_epi32(i);
+    __m512i power = _mm512_add_epi32(_mm512_maskz_permutexvar_epi32(0xffff, _mm512_xor_si512(lanes, i32), b.power),
+                                     _mm512_maskz_permutexvar_epi32(0xffff, i32, a_power_plus_one));
+    if (i & 1) {  // e_i and e_(i^k) both contain e0 for even k: e0² = ε⁻¹
+      power = _mm512_mask_sub_epi32(power, 0x5555, power, _mm512_set1_epi32(1));
+    }
+    const __m512d av = _mm512_permutex2var_pd(a.coef_lo, i64, a.coef_hi);
+    const double* sign = kXorProductSign.data() + 16 * i;
+    const __m512d t_lo = _mm512_mul_pd(_mm512_mul_pd(_mm512_loadu_pd(sign), av), bj_lo);
+    const __m512d t_hi = _mm512_mul_pd(_mm512_mul_pd(_mm512_loadu_pd(sign + 8), av), bj_hi);
+    for (int p = 0; p < 4; ++p) {
+      const __mmask16 m = _mm512_cmpeq_epi32_mask(power, _mm512_set1_epi32(p));
+      acc_lo[p] = _mm512_mask_add_pd(acc_lo[p], static_cast<__mmask8>(m), acc_lo[p], t_lo);
+      acc_hi[p] = _mm512_mask_add_pd(acc_hi[p], static_cast<__mmask8>(m >> 8), acc_hi[p], t_hi);
+    }
+  }
+  __m512i rec_lo[4], rec_hi[4];
+  if (!series_records_avx512(acc_lo, static_cast<int>(lo), rec_lo) ||
+      !series_records_avx512(acc_hi, static_cast<int>(lo), rec_hi)) {
+    return false;
+  }
+  for (int q = 0; q < 4; ++q) {
+    _mm512_storeu_si512(result + 64 * q, rec_lo[q]);
+    _mm512_storeu_si512(result + 64 * (q + 4), rec_hi[q]);
+  }
+  return true;
+}
+#endif
+
+}  // namespace detail
 
 template <class T>
 class Multivector {
@@ -140,6 +435,38 @@ class Multivector {
   // ---- geometric product (Section 2): e_A e_B = sign(A,B) · ε^{shift(A,B)} e_{A xor B} -----------
   friend Multivector operator*(const Multivector& a, const Multivector& b) { return product(a, b); }
   static Multivector product(const Multivector& a, const Multivector& b) {
+    return product(a, b, detail::best_multivector_product_kernel());
+  }
+  /// The product with the all-monomial product of doubles done by `kernel` (which must be
+  /// supported; see detail::multivector_product_kernel_supported). Other cases ignore it.
+  static Multivector product(const Multivector& a, const Multivector& b,
+                             [[maybe_unused]] detail::MultivectorProductKernel kernel) {
+#if G4MOTION_HAVE_VECTOR_EXTENSIONS
+    if constexpr (std::is_same_v<T, double>) {
+      if (kernel == detail::MultivectorProductKernel::avx512) return product_avx512(a, b);
+    }
+#endif
+    return product_portable(a, b);
+  }
+
+ private:
+#if G4MOTION_HAVE_VECTOR_EXTENSIONS
+  // The vectorized all-monomial product, written straight into the series of a fresh result (one
+  // named result, so that it is returned in place); the portable paths otherwise.
+  static Multivector product_avx512(const Multivector& a, const Multivector& b)
+    requires std::is_same_v<T, double>
+  {
+    static_assert(Scalar::has_vector_layout());
+    Multivector r;
+    if (!detail::monomial_product_avx512(reinterpret_cast<const unsigned char*>(a.c_.data()),
+                                         reinterpret_cast<const unsigned char*>(b.c_.data()),
+                                         reinterpret_cast<unsigned char*>(r.c_.data()))) [[unlikely]] {
+      r = product_portable(a, b);
+    }
+    return r;
+  }
+#endif
+  static Multivector product_portable(const Multivector& a, const Multivector& b) {
     if constexpr (std::is_trivially_copyable_v<T>) {
       // Common case (e.g. products of poses): every coefficient of both operands is an exact zero
       // or a single exact term. Accumulate in a dense stack table with no per-blade series logic.
@@ -208,6 +535,8 @@ class Multivector {
     }
     return r;
   }
+
+ public:
   Multivector& operator*=(const Multivector& b) { return *this = *this * b; }
 
   friend bool operator==(const Multivector& a, const Multivector& b) { return a.c_ == b.c_; }
@@ -514,7 +843,9 @@ class Multivector {
     return r;
   }
 
-  std::array<Scalar, kBladeCount> c_{};
+  // Cache-line aligned for doubles: the vectorized product reads and writes the 16 series (512
+  // bytes) with 64-byte accesses, which must not straddle cache lines.
+  alignas(std::is_same_v<T, double> ? 64 : alignof(Scalar)) std::array<Scalar, kBladeCount> c_{};
 };
 
 // ---- the paper's products (Section 2): x·y = ½(xy + yx), x∧y = ½(xy − yx) ---------------------------

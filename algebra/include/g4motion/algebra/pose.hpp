@@ -34,9 +34,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#include <immintrin.h>
-#endif
+#include "g4motion/algebra/simd.hpp"
 
 namespace g4motion {
 
@@ -89,10 +87,9 @@ inline Vector3<T> qvec(const Quat<T>& a) {
   return Vector3<T>(a.x, a.y, a.z);
 }
 
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define G4MOTION_HAVE_VECTOR_EXTENSIONS 1
+#if G4MOTION_HAVE_VECTOR_EXTENSIONS
 // Kernels for the pose product of doubles, compiled for AVX2/FMA and for AVX-512F and chosen at
-// run time by what the processor has (the rest of the build stays baseline x86-64).
+// run time by what the processor has (simd.hpp).
 //
 // AVX2/FMA: four-lane vectors. With a quaternion held as lanes [w x y z], the Hamilton product is
 //   q⊗r = q.w[r.w r.x r.y r.z] + q.x[−r.x r.w −r.z r.y] + q.y[−r.y r.z r.w −r.x]
@@ -169,9 +166,8 @@ enum class PoseProductKernel { generic, avx2_fma, avx512 };
 inline bool pose_product_kernel_supported(PoseProductKernel kernel) {
   switch (kernel) {
     case PoseProductKernel::generic: return true;
-    case PoseProductKernel::avx2_fma:
-      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    case PoseProductKernel::avx512: return __builtin_cpu_supports("avx512f");
+    case PoseProductKernel::avx2_fma: return cpu_has_avx2_fma();
+    case PoseProductKernel::avx512: return cpu_has_avx512f();
   }
   return false;
 }
@@ -183,8 +179,6 @@ inline PoseProductKernel best_pose_product_kernel() {
                                                                    : PoseProductKernel::generic;
   return best;
 }
-#else
-#define G4MOTION_HAVE_VECTOR_EXTENSIONS 0
 #endif
 
 // sqrt(machine epsilon) of the scalar type: the switch-over point to Taylor series in the

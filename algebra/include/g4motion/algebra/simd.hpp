@@ -1,0 +1,62 @@
+// Run-time selected vector kernels: the build stays baseline x86-64, and a few hot kernels (the
+// pose product in pose.hpp, the all-monomial multivector product in multivector.hpp) are also
+// compiled for AVX2/FMA or AVX-512F with target attributes and chosen by what the processor has.
+// Every kernel has a portable scalar twin, and the tests run each supported kernel against it.
+#pragma once
+
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#define G4MOTION_HAVE_VECTOR_EXTENSIONS 1
+#include <immintrin.h>
+#else
+#define G4MOTION_HAVE_VECTOR_EXTENSIONS 0
+#endif
+
+namespace g4motion::detail {
+
+/// Instruction sets the kernels are written for, in increasing width.
+enum class InstructionSet { generic = 0, avx2_fma = 1, avx512 = 2 };
+
+/// The widest instruction set the kernels may use as set by the environment variable G4MOTION_ISA
+/// ("generic", "avx2" or "avx512"; unset or empty: no limit), so that the kernels can be compared
+/// on one machine. Any other value is an error (std::invalid_argument naming the variable).
+inline InstructionSet instruction_set_limit() {
+  static const InstructionSet limit = [] {
+    const char* value = std::getenv("G4MOTION_ISA");
+    const std::string_view v = value ? value : "";
+    if (v.empty() || v == "avx512") return InstructionSet::avx512;
+    if (v == "avx2") return InstructionSet::avx2_fma;
+    if (v == "generic") return InstructionSet::generic;
+    throw std::invalid_argument("G4MOTION_ISA must be one of generic, avx2, avx512 (or unset); got '" +
+                                std::string(v) + "'");
+  }();
+  return limit;
+}
+
+/// Whether the kernels may use AVX-512F: the processor and its operating system support it and
+/// G4MOTION_ISA allows it (checked once).
+inline bool cpu_has_avx512f() {
+#if G4MOTION_HAVE_VECTOR_EXTENSIONS
+  static const bool has = __builtin_cpu_supports("avx512f") && instruction_set_limit() >= InstructionSet::avx512;
+  return has;
+#else
+  return false;
+#endif
+}
+
+/// Whether the kernels may use AVX2 and FMA (as cpu_has_avx512f).
+inline bool cpu_has_avx2_fma() {
+#if G4MOTION_HAVE_VECTOR_EXTENSIONS
+  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                          instruction_set_limit() >= InstructionSet::avx2_fma;
+  return has;
+#else
+  return false;
+#endif
+}
+
+}  // namespace g4motion::detail
