@@ -1,9 +1,11 @@
 // g4motion: command-line front end. Dispatches to one subcommand per file in experiments/cli/.
 #include <exception>
 #include <iostream>
+#include <stdexcept>
 #include <string_view>
 
 #include "commands.hpp"
+#include "g4motion/algebra/simd.hpp"
 
 namespace {
 
@@ -15,7 +17,8 @@ constexpr std::string_view kUsage =
     "  solve   build a motion from pose and velocity constraints\n"
     "  demo    short demonstration of the exact algebra (Lemma 2.4)\n"
     "  reproduce  reproduce the paper's examples (report, tables, figures)\n"
-    "run 'g4motion <command> --help' for the options of one command\n";
+    "run 'g4motion <command> --help' for the options of one command\n"
+    "environment: G4MOTION_ISA=generic|avx2|avx512 limits the run-time selected vector kernels\n";
 
 }  // namespace
 
@@ -23,6 +26,12 @@ int main(int argc, char** argv) {
   using namespace g4motion::cli;
   if (argc < 2) {
     std::cerr << kUsage;
+    return 2;
+  }
+  try {
+    (void)g4motion::detail::instruction_set_limit();  // a bad G4MOTION_ISA is an error up front
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "g4motion: " << e.what() << '\n';
     return 2;
   }
   const std::string_view command = argv[1];

@@ -1,6 +1,10 @@
 #!/usr/bin/env python3
 """Turns Google Benchmark JSON into the README's table: each target of the issues as a ratio of two
-benchmarks measured in the same run (medians of the repetitions, real time)."""
+benchmarks measured in the same run (medians of the repetitions, real time).
+
+Usage: bench_report.py MAIN.json [LIMITED.json ...] — each further file is a run of the algebra
+benchmarks with the kernels limited by G4MOTION_ISA (recorded in its context), reported as the
+algebra targets under that limit."""
 import json
 import sys
 
@@ -45,10 +49,32 @@ def fmt(seconds):
     return f"{seconds / 1e-9:.3g} ns"
 
 
+def limited_runs(paths):
+    if not paths:
+        return
+    print("\nThe algebra targets again, each in its own run with the kernels limited by G4MOTION_ISA:\n")
+    print("| G4MOTION_ISA | pose product / Eigen (<= 1) | point batch / Eigen (<= 1.2) | "
+          "exact / fast product (<= 30) | kernels |")
+    print("|---|---|---|---|---|")
+    for path in paths:
+        context, t = load(path)
+        def ratio(num, den):
+            return f"{t[num] / t[den]:.3g}" if num in t and den in t else "not measured"
+        print(f"| `{context.get('g4motion_isa_limit', '?')}` "
+              f"| {ratio('pose_product/g4motion', 'pose_product/eigen_isometry3d')} "
+              f"| {ratio('point_transform_batch/g4motion', 'point_transform_batch/eigen_isometry3d')} "
+              f"| {ratio('pose_product/exact_laurent_double', 'pose_product/g4motion')} "
+              f"| pose `{context.get('g4motion_pose_product_kernel', '?')}`, exact "
+              f"`{context.get('g4motion_multivector_product_kernel', '?')}` |")
+
+
 def main():
     context, t = load(sys.argv[1])
     print(f"Measured {context.get('date', '')} on {context.get('num_cpus', '?')} CPUs "
-          f"({context.get('library_build_type', '')} benchmark library), medians of repetitions.\n")
+          f"({context.get('library_build_type', '')} benchmark library), medians of repetitions.")
+    print(f"Kernels chosen at run time: pose product "
+          f"`{context.get('g4motion_pose_product_kernel', '?')}`, exact multivector product "
+          f"`{context.get('g4motion_multivector_product_kernel', '?')}`.\n")
     print("| benchmark | time |")
     print("|---|---|")
     for name in sorted(t):
@@ -69,6 +95,7 @@ def main():
         if name in t:
             print(f"| `{name}` wall time | {fmt(t[name])} | < {limit:g} s | "
                   f"{'yes' if t[name] < limit else 'NO'} |")
+    limited_runs(sys.argv[2:])
 
 
 if __name__ == "__main__":

@@ -2,6 +2,7 @@
 // Eigen's Isometry3d, and the exact Laurent-series multivector product against the fast product.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <random>
 #include <vector>
 
@@ -18,7 +19,29 @@ namespace {
 using g4motion::Pose;
 using V3 = Eigen::Vector3d;
 
-constexpr std::size_t kPool = 1024;  // poses cycled through, so nothing is constant-folded
+constexpr std::size_t kPool = 1024;
+
+// Which run-time selected kernels these numbers are of, recorded in the JSON context.
+[[maybe_unused]] const bool kKernelContext = [] {
+  const char* isa = std::getenv("G4MOTION_ISA");
+  benchmark::AddCustomContext("g4motion_isa_limit", isa != nullptr && *isa != '\0' ? isa : "none");
+#if G4MOTION_HAVE_VECTOR_EXTENSIONS
+  const auto pose = g4motion::detail::best_pose_product_kernel();
+  benchmark::AddCustomContext(
+      "g4motion_pose_product_kernel",
+      pose == g4motion::detail::PoseProductKernel::avx512     ? "avx512"
+      : pose == g4motion::detail::PoseProductKernel::avx2_fma ? "avx2_fma"
+                                                               : "generic");
+#else
+  benchmark::AddCustomContext("g4motion_pose_product_kernel", "generic");
+#endif
+  benchmark::AddCustomContext("g4motion_multivector_product_kernel",
+                              g4motion::detail::best_multivector_product_kernel() ==
+                                      g4motion::detail::MultivectorProductKernel::avx512
+                                  ? "avx512"
+                                  : "scalar");
+  return true;
+}();  // poses cycled through, so nothing is constant-folded
 constexpr std::size_t kPoints = 4096;
 
 std::vector<Pose<double>> random_poses(std::uint64_t seed) {

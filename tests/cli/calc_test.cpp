@@ -536,8 +536,8 @@ TEST(CalcOptions, HelpUnknownOptionsAndArguments) {
 TEST(CalcBinary, ExitStatusEndToEnd) {
   const char* bin = std::getenv("G4MOTION_BIN");
   if (bin == nullptr) GTEST_SKIP() << "G4MOTION_BIN is not set (run through ctest)";
-  auto run = [&](const std::string& args, std::string& output) {
-    const std::string cmd = std::string("'") + bin + "' calc " + args + " 2>&1";
+  auto run = [&](const std::string& args, std::string& output, const std::string& env = "") {
+    const std::string cmd = env + " '" + bin + "' calc " + args + " 2>&1";
     FILE* p = popen(cmd.c_str(), "r");
     if (p == nullptr) return -1;
     char buf[4096];
@@ -554,6 +554,18 @@ TEST(CalcBinary, ExitStatusEndToEnd) {
   EXPECT_EQ(run("--nope 1", output), 2);
   EXPECT_EQ(run("--json 'eps*w*w'", output), 0);
   EXPECT_EQ(json::parse(output), J(R"({"1": {"0": "1"}})"));
+  // G4MOTION_ISA limits the run-time kernels; every limit gives the same doubles, and a bad value
+  // is a clear error, not a crash.
+  const std::string expr = "--float --json 'S = (1 + 0.3*e12)*(1 + 0.5*eps*e01 - 0.25*eps*e03); rev(S)*point(1,2,3)*S'";
+  std::string unlimited;
+  ASSERT_EQ(run(expr, unlimited), 0) << unlimited;
+  for (const char* isa : {"generic", "avx2", "avx512", ""}) {
+    EXPECT_EQ(run(expr, output, std::string("G4MOTION_ISA=") + isa), 0) << isa << ": " << output;
+    EXPECT_EQ(output, unlimited) << isa;
+  }
+  EXPECT_EQ(run("'e1*e2'", output, "G4MOTION_ISA=sse9"), 2);
+  EXPECT_TRUE(contains(output, "g4motion: G4MOTION_ISA must be one of generic, avx2, avx512 (or unset); got 'sse9'"))
+      << output;
 }
 
 }  // namespace
