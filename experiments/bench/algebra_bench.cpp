@@ -35,11 +35,12 @@ constexpr std::size_t kPool = 1024;
 #else
   benchmark::AddCustomContext("g4motion_pose_product_kernel", "generic");
 #endif
-  benchmark::AddCustomContext("g4motion_multivector_product_kernel",
-                              g4motion::detail::best_multivector_product_kernel() ==
-                                      g4motion::detail::MultivectorProductKernel::avx512
-                                  ? "avx512"
-                                  : "scalar");
+  const auto exact = g4motion::detail::best_multivector_product_kernel();
+  benchmark::AddCustomContext(
+      "g4motion_multivector_product_kernel",
+      exact == g4motion::detail::MultivectorProductKernel::avx512     ? "avx512"
+      : exact == g4motion::detail::MultivectorProductKernel::avx2_fma ? "avx2_fma (even operands)"
+                                                                       : "scalar");
   return true;
 }();  // poses cycled through, so nothing is constant-folded
 constexpr std::size_t kPoints = 4096;

@@ -387,13 +387,16 @@ Multivector<double> reference_product(const Multivector<double>& a, const Multiv
 void expect_identical(const Multivector<double>& x, const Multivector<double>& y);
 
 // The product by every all-monomial kernel this processor supports (the scalar one always, the
-// AVX-512 one where available), each checked against the reference accumulation.
+// AVX2 and AVX-512 ones where available), each checked against the reference accumulation.
 void expect_every_kernel_matches_reference(const Multivector<double>& a, const Multivector<double>& b) {
   using g4motion::detail::MultivectorProductKernel;
   const Multivector<double> expected = reference_product(a, b);
-  for (const MultivectorProductKernel kernel : {MultivectorProductKernel::scalar, MultivectorProductKernel::avx512}) {
+  for (const MultivectorProductKernel kernel :
+       {MultivectorProductKernel::scalar, MultivectorProductKernel::avx2_fma, MultivectorProductKernel::avx512}) {
     if (!g4motion::detail::multivector_product_kernel_supported(kernel)) continue;
-    SCOPED_TRACE(kernel == MultivectorProductKernel::scalar ? "scalar kernel" : "AVX-512 kernel");
+    SCOPED_TRACE(kernel == MultivectorProductKernel::scalar     ? "scalar kernel"
+                 : kernel == MultivectorProductKernel::avx2_fma ? "AVX2 kernel"
+                                                                : "AVX-512 kernel");
     expect_identical(Multivector<double>::product(a, b, kernel), expected);
   }
   expect_identical(a * b, expected);

@@ -228,6 +228,13 @@ class TrivialSmallVector {
   }
   void assign(const T* first, const T* last) {
     const std::size_t n = static_cast<std::size_t>(last - first);
+    if (n <= N && !on_heap()) [[likely]] {  // inline: a fixed trip count, no call to memcpy
+      for (std::size_t i = 0; i < N; ++i) {
+        if (i < n) store_.inline_elements[i] = first[i];
+      }
+      size_ = static_cast<std::uint32_t>(n);
+      return;
+    }
     size_ = 0;
     reserve(n);
     std::memcpy(data(), first, n * sizeof(T));

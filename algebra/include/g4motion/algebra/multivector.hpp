@@ -71,19 +71,28 @@ inline constexpr std::array<int, kBladeCount> kBladePrintOrder = {
 // is an exact zero or a single exact term. For doubles such a product is formed with vectors over
 // the blades: for each left blade e_i, the lane of result blade k receives sign(i, i^k) a_i b_(i^k)
 // at the power p_i + p_(i^k) + shift(i, i^k) — the right operand permuted by k ↦ i^k. When both
-// operands are even (poses) the product stays even and 8 lanes suffice; otherwise 16. The terms
+// operands are even (poses) the product stays even and 8 lanes suffice; otherwise 16. AVX-512
+// covers both cases; AVX2/FMA only the even one (other operands take the scalar path). The terms
 // of each result coefficient are summed in the same order (ascending left blade) as the scalar
 // paths, so every kernel gives the same doubles, bit for bit (tests/algebra/multivector_test.cpp).
 namespace detail {
 
 /// The implementations of the all-monomial multivector product of doubles.
-enum class MultivectorProductKernel { scalar, avx512 };
+/// avx2 covers even operands only (poses); it falls back to scalar for the rest.
+enum class MultivectorProductKernel { scalar, avx2_fma, avx512 };
 
 inline bool multivector_product_kernel_supported(MultivectorProductKernel kernel) {
-  return kernel == MultivectorProductKernel::scalar || cpu_has_avx512f();
+  switch (kernel) {
+    case MultivectorProductKernel::scalar: return true;
+    case MultivectorProductKernel::avx2_fma: return cpu_has_avx2_fma();
+    case MultivectorProductKernel::avx512: return cpu_has_avx512f();
+  }
+  return false;
 }
 inline MultivectorProductKernel best_multivector_product_kernel() {
-  return cpu_has_avx512f() ? MultivectorProductKernel::avx512 : MultivectorProductKernel::scalar;
+  return cpu_has_avx512f()    ? MultivectorProductKernel::avx512
+         : cpu_has_avx2_fma() ? MultivectorProductKernel::avx2_fma
+                              : MultivectorProductKernel::scalar;
 }
 
 /// The blades of even grade (the even subalgebra, where poses live), ascending, and their set.
@@ -353,6 +362,93 @@ __attribute__((target("avx512f"))) inline bool monomial_product_avx512(const uns
   }
   return true;
 }
+
+// ---- the even all-monomial product with AVX2/FMA (processors without AVX-512) ----------------
+// Lane l ↔ blade kEvenBlades[l] = 2l + parity(l), so kEvenBlades[e] ^ kEvenBlades[l] =
+// kEvenBlades[e ^ l]: left lane e meets right lane e ^ l on result lane l — with e a constant (the
+// eight left lanes are unrolled), a fixed swap of the two 4-lane halves (bit 2 of e) and a fixed
+// in-register permutation (bits 0–1).
+
+/// Even all-monomial operand in lanes: coefficient and power relative to lo (as doubles, exact),
+/// 0 and kAbsentPowerLane for absent blades.
+struct EvenMonomialLanes {
+  alignas(32) std::array<double, 8> coef;
+  alignas(32) std::array<double, 8> power;
+  unsigned present = 0;
+  int lo = 0, hi = 0;
+};
+inline constexpr double kAbsentPowerLane = 64.0;
+
+typedef double v4d_even __attribute__((vector_size(32)));
+typedef long long v4i_even __attribute__((vector_size(32)));
+
+/// The terms of left lane E: acc[p][h] (result lanes 4h .. 4h + 3) += the terms at power lo + p.
+template <int E>
+__attribute__((target("avx2,fma"), always_inline)) inline void even_row_avx2(const EvenMonomialLanes& a,
+                                                                           const v4d_even (&b)[2],
+                                                                           const v4d_even (&bp)[2],
+                                                                           v4d_even (&acc)[4][2]) {
+  if (((a.present >> E) & 1u) == 0) return;
+  constexpr int x = E & 3, swap = E >> 2;
+  constexpr bool e0 = (kEvenBlades[E] & 1) != 0;  // then lanes 0, 3, 5, 6 (no e0) take ε⁻¹
+  const double av = a.coef[E];
+  const double base = a.power[E] + 1.0;
+  for (int h = 0; h < 2; ++h) {
+    const v4d_even bj = __builtin_shuffle(b[h ^ swap], v4i_even{0 ^ x, 1 ^ x, 2 ^ x, 3 ^ x});
+    const v4d_even pj = __builtin_shuffle(bp[h ^ swap], v4i_even{0 ^ x, 1 ^ x, 2 ^ x, 3 ^ x});
+    const double* sg = kEvenXorSign.data() + 8 * E + 4 * h;
+    const v4d_even sign = {sg[0], sg[1], sg[2], sg[3]};
+    const v4d_even shift = !e0 ? v4d_even{0, 0, 0, 0} : h == 0 ? v4d_even{-1, 0, 0, -1} : v4d_even{0, -1, -1, 0};
+    const v4d_even power = pj + (base + shift);
+    const v4d_even term = (sign * av) * bj;
+    for (int p = 0; p < 4; ++p) {
+      const v4i_even here = power == static_cast<double>(p);
+      acc[p][h] += reinterpret_cast<v4d_even>(reinterpret_cast<v4i_even>(term) & here);
+    }
+  }
+}
+
+/// The product of even all-monomial operands whose result powers lie in lo .. lo + 3:
+/// out.terms[l][p] is the coefficient of ε^(lo + p) of result lane l, bit p of out.nonzero[l]
+/// set iff it is non-zero (a −0 counts as zero). Sums in ascending left lane, as the other paths
+/// (an absent term adds +0, which changes at most the sign of a zero, and zeros are trimmed).
+struct EvenProductLanes {
+  alignas(32) std::array<std::array<double, 4>, 8> terms;
+  std::array<unsigned, 8> nonzero;
+};
+__attribute__((target("avx2,fma"))) inline void even_monomial_product_avx2(const EvenMonomialLanes& a,
+                                                                         const EvenMonomialLanes& b,
+                                                                         EvenProductLanes& out) {
+  v4d_even bv[2], bp[2];
+  std::memcpy(&bv[0], b.coef.data(), sizeof bv[0]);
+  std::memcpy(&bv[1], b.coef.data() + 4, sizeof bv[1]);
+  std::memcpy(&bp[0], b.power.data(), sizeof bp[0]);
+  std::memcpy(&bp[1], b.power.data() + 4, sizeof bp[1]);
+  v4d_even acc[4][2];
+  for (auto& row : acc) row[0] = row[1] = v4d_even{0, 0, 0, 0};
+  even_row_avx2<0>(a, bv, bp, acc);
+  even_row_avx2<1>(a, bv, bp, acc);
+  even_row_avx2<2>(a, bv, bp, acc);
+  even_row_avx2<3>(a, bv, bp, acc);
+  even_row_avx2<4>(a, bv, bp, acc);
+  even_row_avx2<5>(a, bv, bp, acc);
+  even_row_avx2<6>(a, bv, bp, acc);
+  even_row_avx2<7>(a, bv, bp, acc);
+  // 4×4 transposes to lane-major order, then each lane's non-zero flags (NEQ is false for ±0).
+  for (int h = 0; h < 2; ++h) {
+    const __m256d r0 = reinterpret_cast<__m256d>(acc[0][h]), r1 = reinterpret_cast<__m256d>(acc[1][h]);
+    const __m256d r2 = reinterpret_cast<__m256d>(acc[2][h]), r3 = reinterpret_cast<__m256d>(acc[3][h]);
+    const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);  // lanes 0,2 / 1,3
+    const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+    const __m256d lane[4] = {_mm256_permute2f128_pd(t0, t2, 0x20), _mm256_permute2f128_pd(t1, t3, 0x20),
+                             _mm256_permute2f128_pd(t0, t2, 0x31), _mm256_permute2f128_pd(t1, t3, 0x31)};
+    for (int m = 0; m < 4; ++m) {
+      const std::size_t l = static_cast<std::size_t>(4 * h + m);
+      _mm256_store_pd(out.terms[l].data(), lane[m]);
+      out.nonzero[l] = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(lane[m], _mm256_setzero_pd(), _CMP_NEQ_UQ)));
+    }
+  }
+}
 #endif
 
 }  // namespace detail
@@ -444,6 +540,7 @@ class Multivector {
 #if G4MOTION_HAVE_VECTOR_EXTENSIONS
     if constexpr (std::is_same_v<T, double>) {
       if (kernel == detail::MultivectorProductKernel::avx512) return product_avx512(a, b);
+      if (kernel == detail::MultivectorProductKernel::avx2_fma) return product_avx2(a, b);
     }
 #endif
     return product_portable(a, b);
@@ -464,6 +561,68 @@ class Multivector {
       r = product_portable(a, b);
     }
     return r;
+  }
+  // The AVX2 even all-monomial product (see even_monomial_product_avx2); the portable paths for
+  // other operands.
+  static Multivector product_avx2(const Multivector& a, const Multivector& b)
+    requires std::is_same_v<T, double>
+  {
+    Multivector r;
+    if (!even_monomial_product_avx2(a, b, r)) r = product_portable(a, b);
+    return r;
+  }
+  static bool gather_even_monomials(const Multivector& x, detail::EvenMonomialLanes& d)
+    requires std::is_same_v<T, double>
+  {
+    std::size_t odd_terms = 0, many_terms = 0;
+    unsigned inexact = 0;
+    for (const int m : {1, 2, 4, 7, 8, 11, 13, 14}) {  // the odd blades: exact zeros
+      const Scalar& c = x.c_[static_cast<std::size_t>(m)];
+      odd_terms |= c.c_.size();
+      inexact |= static_cast<unsigned>(c.prec_ ^ Scalar::kExact);
+    }
+    std::array<int, 8> raw{};
+    int lo = Scalar::kExact, hi = -Scalar::kExact;
+    for (std::size_t l = 0; l < 8; ++l) {
+      const Scalar& c = x.c_[static_cast<std::size_t>(detail::kEvenBlades[l])];
+      const std::size_t size = c.c_.size();
+      many_terms |= size >> 1;
+      inexact |= static_cast<unsigned>(c.prec_ ^ Scalar::kExact);
+      const bool has = size != 0;
+      d.coef[l] = has ? c.c_.front() : 0.0;
+      raw[l] = c.val_;
+      d.present |= static_cast<unsigned>(has) << l;
+      lo = has && c.val_ < lo ? c.val_ : lo;
+      hi = has && c.val_ > hi ? c.val_ : hi;
+    }
+    if ((odd_terms | many_terms | inexact) != 0) return false;
+    if (d.present != 0 && static_cast<long long>(hi) - lo > 3) return false;
+    for (std::size_t l = 0; l < 8; ++l) {
+      d.power[l] = (d.present >> l) & 1u ? static_cast<double>(raw[l] - lo) : detail::kAbsentPowerLane;
+    }
+    d.lo = lo;
+    d.hi = hi;
+    return true;
+  }
+  static bool even_monomial_product_avx2(const Multivector& a, const Multivector& b, Multivector& r)
+    requires std::is_same_v<T, double>
+  {
+    detail::EvenMonomialLanes ea, eb;
+    if (!gather_even_monomials(a, ea) || !gather_even_monomials(b, eb)) return false;
+    if (ea.present == 0 || eb.present == 0) return true;
+    const long long lo = static_cast<long long>(ea.lo) + eb.lo - 1, hi = static_cast<long long>(ea.hi) + eb.hi;
+    if (lo <= -static_cast<long long>(Scalar::kExact) || hi >= Scalar::kExact || hi - lo >= 4) return false;
+    detail::EvenProductLanes lanes;
+    detail::even_monomial_product_avx2(ea, eb, lanes);
+    for (std::size_t l = 0; l < 8; ++l) {
+      const unsigned nonzero = lanes.nonzero[l];
+      if (nonzero == 0) continue;
+      const int first = std::countr_zero(nonzero), last = std::bit_width(nonzero) - 1;
+      Scalar& out = r.c_[static_cast<std::size_t>(detail::kEvenBlades[l])];
+      out.val_ = static_cast<int>(lo) + first;
+      out.c_.assign(lanes.terms[l].data() + first, lanes.terms[l].data() + last + 1);
+    }
+    return true;
   }
 #endif
   static Multivector product_portable(const Multivector& a, const Multivector& b) {
