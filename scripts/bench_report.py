@@ -64,17 +64,14 @@ def limited_runs(paths):
               f"| {ratio('pose_product/g4motion', 'pose_product/eigen_isometry3d')} "
               f"| {ratio('point_transform_batch/g4motion', 'point_transform_batch/eigen_isometry3d')} "
               f"| {ratio('pose_product/exact_laurent_double', 'pose_product/g4motion')} "
-              f"| pose `{context.get('g4motion_pose_product_kernel', '?')}`, exact "
-              f"`{context.get('g4motion_multivector_product_kernel', '?')}` |")
+              f"| `{context.get('g4motion_kernels', '?')}` |")
 
 
 def main():
     context, t = load(sys.argv[1])
     print(f"Measured {context.get('date', '')} on {context.get('num_cpus', '?')} CPUs "
           f"({context.get('library_build_type', '')} benchmark library), medians of repetitions.")
-    print(f"Kernels chosen at run time: pose product "
-          f"`{context.get('g4motion_pose_product_kernel', '?')}`, exact multivector product "
-          f"`{context.get('g4motion_multivector_product_kernel', '?')}`.\n")
+    print(f"Kernels chosen at run time: `{context.get('g4motion_kernels', '?')}`.\n")
     print("| benchmark | time |")
     print("|---|---|")
     for name in sorted(t):

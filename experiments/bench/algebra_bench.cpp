@@ -25,22 +25,8 @@ constexpr std::size_t kPool = 1024;
 [[maybe_unused]] const bool kKernelContext = [] {
   const char* isa = std::getenv("G4MOTION_ISA");
   benchmark::AddCustomContext("g4motion_isa_limit", isa != nullptr && *isa != '\0' ? isa : "none");
-#if G4MOTION_HAVE_VECTOR_EXTENSIONS
-  const auto pose = g4motion::detail::best_pose_product_kernel();
-  benchmark::AddCustomContext(
-      "g4motion_pose_product_kernel",
-      pose == g4motion::detail::PoseProductKernel::avx512     ? "avx512"
-      : pose == g4motion::detail::PoseProductKernel::avx2_fma ? "avx2_fma"
-                                                               : "generic");
-#else
-  benchmark::AddCustomContext("g4motion_pose_product_kernel", "generic");
-#endif
-  const auto exact = g4motion::detail::best_multivector_product_kernel();
-  benchmark::AddCustomContext(
-      "g4motion_multivector_product_kernel",
-      exact == g4motion::detail::MultivectorProductKernel::avx512     ? "avx512"
-      : exact == g4motion::detail::MultivectorProductKernel::avx2_fma ? "avx2_fma (even operands)"
-                                                                       : "scalar");
+  benchmark::AddCustomContext("g4motion_kernels",
+                              g4motion::detail::instruction_set_name(g4motion::detail::best_instruction_set()));
   return true;
 }();  // poses cycled through, so nothing is constant-folded
 constexpr std::size_t kPoints = 4096;

@@ -30,6 +30,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "g4motion/algebra/simd.hpp"
 #include "g4motion/motion/finite_difference.hpp"
 #include "g4motion/motion/kinematics.hpp"
 #include "motion_file.hpp"
@@ -582,18 +583,6 @@ std::string vg(const json& v) {
   return s + ")";
 }
 
-// The pose-product kernel this run uses (algebra/pose.hpp, chosen at run time).
-std::string pose_product_kernel_name() {
-#if G4MOTION_HAVE_VECTOR_EXTENSIONS
-  switch (detail::best_pose_product_kernel()) {
-    case detail::PoseProductKernel::avx512: return "avx512";
-    case detail::PoseProductKernel::avx2_fma: return "avx2_fma";
-    case detail::PoseProductKernel::generic: break;
-  }
-#endif
-  return "generic";
-}
-
 std::string report(const json& results, const std::string& examples_path) {
   std::ostringstream r;
   const json& ex = results["examples"];
@@ -607,7 +596,7 @@ std::string report(const json& results, const std::string& examples_path) {
        "paper's order 1, εe01, εe02, εe03, e12, e13, e23, εω. Entries at round-off level (≲ 1e-13), "
        "and the last digits of the full-precision numbers in `results.json`, depend on the "
        "pose-product kernel chosen at run time (here `"
-    << pose_product_kernel_name()
+    << detail::instruction_set_name(detail::best_instruction_set())
     << "`; `G4MOTION_ISA=generic` gives the portable scalar product); every other entry of this "
        "report is the same under every kernel.\n\n";
 

@@ -392,9 +392,9 @@ void expect_every_kernel_matches_reference(const Multivector<double>& a, const M
   using g4motion::detail::MultivectorProductKernel;
   const Multivector<double> expected = reference_product(a, b);
   for (const MultivectorProductKernel kernel :
-       {MultivectorProductKernel::scalar, MultivectorProductKernel::avx2_fma, MultivectorProductKernel::avx512}) {
-    if (!g4motion::detail::multivector_product_kernel_supported(kernel)) continue;
-    SCOPED_TRACE(kernel == MultivectorProductKernel::scalar     ? "scalar kernel"
+       {MultivectorProductKernel::generic, MultivectorProductKernel::avx2_fma, MultivectorProductKernel::avx512}) {
+    if (!g4motion::detail::instruction_set_supported(kernel)) continue;
+    SCOPED_TRACE(kernel == MultivectorProductKernel::generic     ? "scalar kernel"
                  : kernel == MultivectorProductKernel::avx2_fma ? "AVX2 kernel"
                                                                 : "AVX-512 kernel");
     expect_identical(Multivector<double>::product(a, b, kernel), expected);

@@ -93,7 +93,7 @@ TEST(Pose, EverySupportedProductKernelEqualsTheWrittenOutProduct) {
   using detail::PoseProductKernel;
   for (const PoseProductKernel kernel :
        {PoseProductKernel::generic, PoseProductKernel::avx2_fma, PoseProductKernel::avx512}) {
-    if (!detail::pose_product_kernel_supported(kernel)) continue;
+    if (!detail::instruction_set_supported(kernel)) continue;
     SCOPED_TRACE(static_cast<int>(kernel));
     for (int k = 0; k < 8; ++k) {
       for (int j = 0; j < 8; ++j) {
@@ -113,7 +113,7 @@ TEST(Pose, EverySupportedProductKernelEqualsTheWrittenOutProduct) {
   // operator* uses the best supported kernel.
   const P a = P::from_position_axis_angle(V3(1, 2, 3), V3(0, 0.6, 0.8), 0.7);
   const P b = P::from_position_axis_angle(V3(-2, 0.5, 1), V3(1, 0, 0), -1.1);
-  EXPECT_EQ(max_abs_diff(a * b, P::product_with(detail::best_pose_product_kernel(), a, b)), 0.0);
+  EXPECT_EQ(max_abs_diff(a * b, P::product_with(detail::best_instruction_set(), a, b)), 0.0);
 }
 #endif
 

@@ -77,23 +77,10 @@ inline constexpr std::array<int, kBladeCount> kBladePrintOrder = {
 // paths, so every kernel gives the same doubles, bit for bit (tests/algebra/multivector_test.cpp).
 namespace detail {
 
-/// The implementations of the all-monomial multivector product of doubles.
-/// avx2 covers even operands only (poses); it falls back to scalar for the rest.
-enum class MultivectorProductKernel { scalar, avx2_fma, avx512 };
-
-inline bool multivector_product_kernel_supported(MultivectorProductKernel kernel) {
-  switch (kernel) {
-    case MultivectorProductKernel::scalar: return true;
-    case MultivectorProductKernel::avx2_fma: return cpu_has_avx2_fma();
-    case MultivectorProductKernel::avx512: return cpu_has_avx512f();
-  }
-  return false;
-}
-inline MultivectorProductKernel best_multivector_product_kernel() {
-  return cpu_has_avx512f()    ? MultivectorProductKernel::avx512
-         : cpu_has_avx2_fma() ? MultivectorProductKernel::avx2_fma
-                              : MultivectorProductKernel::scalar;
-}
+/// The implementations of the all-monomial multivector product of doubles, one per instruction
+/// set (simd.hpp): generic is the scalar dense table; avx2_fma covers even operands only (poses)
+/// and takes the scalar path for the rest; avx512 covers both.
+using MultivectorProductKernel = InstructionSet;
 
 /// The blades of even grade (the even subalgebra, where poses live), ascending, and their set.
 inline constexpr std::array<int, 8> kEvenBlades = {0, 3, 5, 6, 9, 10, 12, 15};
@@ -531,10 +518,10 @@ class Multivector {
   // ---- geometric product (Section 2): e_A e_B = sign(A,B) · ε^{shift(A,B)} e_{A xor B} -----------
   friend Multivector operator*(const Multivector& a, const Multivector& b) { return product(a, b); }
   static Multivector product(const Multivector& a, const Multivector& b) {
-    return product(a, b, detail::best_multivector_product_kernel());
+    return product(a, b, detail::best_instruction_set());
   }
   /// The product with the all-monomial product of doubles done by `kernel` (which must be
-  /// supported; see detail::multivector_product_kernel_supported). Other cases ignore it.
+  /// supported; see detail::instruction_set_supported). Other cases ignore it.
   static Multivector product(const Multivector& a, const Multivector& b,
                              [[maybe_unused]] detail::MultivectorProductKernel kernel) {
 #if G4MOTION_HAVE_VECTOR_EXTENSIONS

@@ -160,25 +160,8 @@ __attribute__((target("avx512f"), noinline)) inline void product_double_avx512(c
   acc1 = _mm512_fmadd_pd(avx512_column(pa, na, 0x8e, 0, 14, 5, 12, 0, 0, 0, 0), _mm512_set1_pd(b[7]), acc1);
   _mm512_storeu_pd(out, _mm512_add_pd(acc0, acc1));
 }
-/// The implementations of the pose product of doubles.
-enum class PoseProductKernel { generic, avx2_fma, avx512 };
-/// Whether this processor (and its operating system) can run `kernel`.
-inline bool pose_product_kernel_supported(PoseProductKernel kernel) {
-  switch (kernel) {
-    case PoseProductKernel::generic: return true;
-    case PoseProductKernel::avx2_fma: return cpu_has_avx2_fma();
-    case PoseProductKernel::avx512: return cpu_has_avx512f();
-  }
-  return false;
-}
-/// The fastest supported kernel, chosen once.
-inline PoseProductKernel best_pose_product_kernel() {
-  static const PoseProductKernel best =
-      pose_product_kernel_supported(PoseProductKernel::avx512)     ? PoseProductKernel::avx512
-      : pose_product_kernel_supported(PoseProductKernel::avx2_fma) ? PoseProductKernel::avx2_fma
-                                                                   : PoseProductKernel::generic;
-  return best;
-}
+/// The implementations of the pose product of doubles, one per instruction set (simd.hpp).
+using PoseProductKernel = InstructionSet;
 #endif
 
 // sqrt(machine epsilon) of the scalar type: the switch-over point to Taylor series in the
@@ -320,7 +303,7 @@ class Pose {
   friend Pose operator*(const Pose& a, const Pose& b) {
 #if G4MOTION_HAVE_VECTOR_EXTENSIONS
     if constexpr (std::is_same_v<T, double>) {
-      return product_with(detail::best_pose_product_kernel(), a, b);
+      return product_with(detail::best_instruction_set(), a, b);
     } else
 #endif
     {
@@ -329,7 +312,7 @@ class Pose {
   }
 #if G4MOTION_HAVE_VECTOR_EXTENSIONS
   /// The product of doubles by one particular kernel (which must be supported; see
-  /// detail::pose_product_kernel_supported). operator* uses the fastest one.
+  /// detail::instruction_set_supported). operator* uses the fastest one.
   static Pose product_with(detail::PoseProductKernel kernel, const Pose& a, const Pose& b)
     requires std::is_same_v<T, double>
   {

@@ -59,4 +59,31 @@ inline bool cpu_has_avx2_fma() {
 #endif
 }
 
+/// Whether the kernels may use `isa` here (see cpu_has_avx512f).
+inline bool instruction_set_supported(InstructionSet isa) {
+  switch (isa) {
+    case InstructionSet::generic: return true;
+    case InstructionSet::avx2_fma: return cpu_has_avx2_fma();
+    case InstructionSet::avx512: return cpu_has_avx512f();
+  }
+  return false;
+}
+
+/// The widest instruction set the kernels may use here (chosen once).
+inline InstructionSet best_instruction_set() {
+  static const InstructionSet best = cpu_has_avx512f()    ? InstructionSet::avx512
+                                     : cpu_has_avx2_fma() ? InstructionSet::avx2_fma
+                                                          : InstructionSet::generic;
+  return best;
+}
+
+inline const char* instruction_set_name(InstructionSet isa) {
+  switch (isa) {
+    case InstructionSet::generic: return "generic";
+    case InstructionSet::avx2_fma: return "avx2_fma";
+    case InstructionSet::avx512: return "avx512";
+  }
+  return "?";
+}
+
 }  // namespace g4motion::detail
