@@ -82,9 +82,31 @@ namespace detail {
 /// and takes the scalar path for the rest; avx512 covers both.
 using MultivectorProductKernel = InstructionSet;
 
-/// The blades of even grade (the even subalgebra, where poses live), ascending, and their set.
+/// The blades of even grade (the even subalgebra, where poses live), ascending, the odd ones, and
+/// the set of the even ones. Lane l of the even kernels holds blade kEvenBlades[l] = 2l + parity(l),
+/// so kEvenBlades[e] ^ kEvenBlades[l] = kEvenBlades[e ^ l]: left lane e meets right lane e ^ l on
+/// result lane l, in both even kernels.
 inline constexpr std::array<int, 8> kEvenBlades = {0, 3, 5, 6, 9, 10, 12, 15};
-inline constexpr unsigned kEvenBladeSet = 0x9669u;
+inline constexpr std::array<int, 8> kOddBlades = {1, 2, 4, 7, 8, 11, 13, 14};
+inline constexpr unsigned kEvenBladeSet = [] {
+  unsigned set = 0;
+  for (const int m : kEvenBlades) set |= 1u << m;
+  return set;
+}();
+static_assert([] {
+  unsigned odd = 0;
+  for (const int m : kOddBlades) odd |= 1u << m;
+  for (int e = 0; e < 8; ++e) {
+    if (blade_grade(kEvenBlades[static_cast<std::size_t>(e)]) % 2 != 0) return false;
+    for (int l = 0; l < 8; ++l) {
+      if ((kEvenBlades[static_cast<std::size_t>(e)] ^ kEvenBlades[static_cast<std::size_t>(l)]) !=
+          kEvenBlades[static_cast<std::size_t>(e ^ l)]) {
+        return false;
+      }
+    }
+  }
+  return (odd | kEvenBladeSet) == 0xffffu && (odd & kEvenBladeSet) == 0;
+}(), "even lanes: kEvenBlades[e] ^ kEvenBlades[l] must be kEvenBlades[e ^ l]");
 
 /// sign(i, i^k) at [16 i + k]: the sign of the term e_i e_(i^k) that lands on blade k.
 inline constexpr std::array<double, kBladeCount * kBladeCount> kXorProductSign = [] {
@@ -94,26 +116,13 @@ inline constexpr std::array<double, kBladeCount * kBladeCount> kXorProductSign =
   }
   return t;
 }();
-/// The same over the even lanes: at [8 e + l], for i = kEvenBlades[e] and k = kEvenBlades[l], the
-/// lane of blade i ^ k and sign(i, i ^ k).
-inline constexpr std::array<long long, 64> kEvenXorLane = [] {
-  std::array<long long, 64> t{};
-  for (int e = 0; e < 8; ++e) {
-    for (int l = 0; l < 8; ++l) {
-      const int j = kEvenBlades[static_cast<std::size_t>(e)] ^ kEvenBlades[static_cast<std::size_t>(l)];
-      for (int q = 0; q < 8; ++q) {
-        if (kEvenBlades[static_cast<std::size_t>(q)] == j) t[static_cast<std::size_t>(8 * e + l)] = q;
-      }
-    }
-  }
-  return t;
-}();
+/// The same over the even lanes, contiguous for vector loads: at [8 e + l] the sign of the term
+/// that left lane e sends to result lane l.
 inline constexpr std::array<double, 64> kEvenXorSign = [] {
   std::array<double, 64> t{};
-  for (int e = 0; e < 8; ++e) {
-    for (int l = 0; l < 8; ++l) {
-      const int i = kEvenBlades[static_cast<std::size_t>(e)];
-      t[static_cast<std::size_t>(8 * e + l)] = blade_product_sign(i, i ^ kEvenBlades[static_cast<std::size_t>(l)]);
+  for (std::size_t e = 0; e < 8; ++e) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      t[8 * e + l] = kXorProductSign[static_cast<std::size_t>(16 * kEvenBlades[e] + kEvenBlades[l])];
     }
   }
   return t;
@@ -264,18 +273,19 @@ __attribute__((target("avx512f"))) inline bool monomial_product_avx512(const uns
   const __m512i zero_records = _mm512_setr_epi64(0, 0, kInlineCapacityQword, kExactPrecisionQword, 0, 0,
                                                  kInlineCapacityQword, kExactPrecisionQword);
   if (((a.present | b.present) & ~kEvenBladeSet) == 0) {
-    // Both operands even: 8 lanes, lane l for blade kEvenBlades[l].
+    // Both operands even: 8 lanes, lane l for blade kEvenBlades[l] (see there).
     const __m512i even_of_16 = _mm512_setr_epi64(0, 3, 5, 6, 9, 10, 12, 15);
     const __m512d b_coef = _mm512_permutex2var_pd(b.coef_lo, even_of_16, b.coef_hi);
     // (relative powers are non-negative, so widening to 64 bits is interleaving with zeros)
     const __m512i b_power = _mm512_permutex2var_epi32(
         b.power, _mm512_setr_epi32(0, 16, 3, 16, 5, 16, 6, 16, 9, 16, 10, 16, 12, 16, 15, 16), _mm512_setzero_si512());
+    const __m512i lanes = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
     __m512d acc[4];
     for (auto& row : acc) row = _mm512_setzero_pd();
     for (int e = 0; e < 8; ++e) {
       const int i = kEvenBlades[static_cast<std::size_t>(e)];
       if (((a.present >> i) & 1u) == 0) continue;
-      const __m512i lane = _mm512_loadu_si512(kEvenXorLane.data() + 8 * e);
+      const __m512i lane = _mm512_xor_si512(lanes, _mm512_set1_epi64(e));  // right lane e ^ l
       const __m512d bj = _mm512_maskz_permutexvar_pd(0xff, lane, b_coef);
       // a's coefficient and valuation of blade i straight from its series record
       double ai;
@@ -351,9 +361,8 @@ __attribute__((target("avx512f"))) inline bool monomial_product_avx512(const uns
 }
 
 // ---- the even all-monomial product with AVX2/FMA (processors without AVX-512) ----------------
-// Lane l ↔ blade kEvenBlades[l] = 2l + parity(l), so kEvenBlades[e] ^ kEvenBlades[l] =
-// kEvenBlades[e ^ l]: left lane e meets right lane e ^ l on result lane l — with e a constant (the
-// eight left lanes are unrolled), a fixed swap of the two 4-lane halves (bit 2 of e) and a fixed
+// Left lane e meets right lane e ^ l on result lane l (kEvenBlades); with e a constant (the eight
+// left lanes are unrolled) that is a fixed swap of the two 4-lane halves (bit 2 of e) and a fixed
 // in-register permutation (bits 0–1).
 
 /// Even all-monomial operand in lanes: coefficient and power relative to lo (as doubles, exact),
@@ -563,7 +572,7 @@ class Multivector {
   {
     std::size_t odd_terms = 0, many_terms = 0;
     unsigned inexact = 0;
-    for (const int m : {1, 2, 4, 7, 8, 11, 13, 14}) {  // the odd blades: exact zeros
+    for (const int m : detail::kOddBlades) {  // the odd blades: exact zeros
       const Scalar& c = x.c_[static_cast<std::size_t>(m)];
       odd_terms |= c.c_.size();
       inexact |= static_cast<unsigned>(c.prec_ ^ Scalar::kExact);
@@ -855,7 +864,7 @@ class Multivector {
     static constexpr std::array<T, kBladeCount * kBladeCount> kSignT = make_sign_table_t();
     // Rows that can receive a term: blade parities add under the product (even·even, odd·odd →
     // even; mixed → odd). Rows outside this set are never written and stay exact zeros.
-    constexpr unsigned kEven = 0x9669u, kOdd = 0x6996u;  // blades of even / odd grade
+    constexpr unsigned kEven = detail::kEvenBladeSet, kOdd = ~detail::kEvenBladeSet & 0xffffu;
     const bool ae = (ta.blades & kEven) != 0, ao = (ta.blades & kOdd) != 0;
     const bool be = (tb.blades & kEven) != 0, bo = (tb.blades & kOdd) != 0;
     const unsigned rows = (((ae && be) || (ao && bo)) ? kEven : 0u) | (((ae && bo) || (ao && be)) ? kOdd : 0u);
