@@ -5,8 +5,10 @@ usage: /usr/bin/python3 scripts/figures.py RESULTS.json FIGDIR
 
 Reads the results.json that `g4motion reproduce` writes and draws, for each example, the 3D path
 of the reference point of the Bezier motion, the slerp motion and the matrix-method baseline on
-the same control poses, with the body frames of the Bezier motion at t = i/n (thick), its frames at
-a few samples (thin) and the control poses' own frames (dashed). Writes FIGDIR/<example>.png.
+the same control poses, and of two comparison methods built from the same constraints (the
+Belta-Kumar projected Hermite motion and the Zefran-Kumar least-energy optimum), with the body
+frames of the Bezier motion at t = i/n (thick), its frames at a few samples (thin) and the control
+poses' own frames (dashed). Writes FIGDIR/<example>.png.
 """
 import json
 import os
@@ -20,7 +22,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")
 METHODS = (("bezier", "Bezier (this paper)", "black", "-"),
            ("slerp", "slerp", "tab:orange", "--"),
-           ("matrix", "matrix method (polar)", "tab:purple", ":"))
+           ("matrix", "matrix method (polar)", "tab:purple", ":"),
+           ("belta_kumar", "Belta-Kumar (projected Hermite)", "tab:cyan", "-."),
+           ("zefran_kumar", "Zefran-Kumar optimum", "tab:olive", (0, (5, 1))))
 
 
 def draw_frame(ax, origin, axes, scale, width, style="-"):
@@ -45,6 +49,8 @@ def figure(name, ex, path):
     ax = fig.add_subplot(111, projection="3d")
     pts = []
     for key, label, colour, style in METHODS:
+        if key not in samples:  # a comparison method that failed on this example
+            continue
         ref = samples[key]["reference"]
         pts += ref
         ax.plot([p[0] for p in ref], [p[1] for p in ref], [p[2] for p in ref],

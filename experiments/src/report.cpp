@@ -7,10 +7,12 @@
 #include <cstddef>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "g4motion/algebra/instruction_set.hpp"
+#include "g4motion/experiments/compare.hpp"
 #include "g4motion/io/errors.hpp"
 
 namespace g4motion::experiments {
@@ -132,6 +134,102 @@ ReportData read_report_data(const Json& doc) {
     }
   return data;
 }
+
+namespace {
+
+// The table of every comparison method on one example (results.json's "methods", "body").
+std::string method_table(const Json& e) {
+  std::ostringstream r;
+  const Json& body = e["body"];
+  r << "\n### Every comparison method (`g4motion compare`'s methods and metrics)\n\n"
+    << "Body: mass " << fmt::format("{:g}", body["mass"].get<double>()) << ", centre "
+    << vg(body["centre"]) << ", inertia rows " << vg(body["inertia"][0]) << ", "
+    << vg(body["inertia"][1]) << ", " << vg(body["inertia"][2])
+    << ". Energies are the covariant-acceleration energy ∫⟨∇_V V, ∇_V V⟩ dt and the swept energy "
+       "∫∫|ẍ|² dm dt; the ratio is to `zefran_kumar`, the least-energy motion through the same "
+       "constraints. Residuals are the worst over the constrained parameters (position, rotation "
+       "angle, velocity, angular velocity).\n\n"
+    << "| method | meets constraints | residuals (r / rot / v / Ω) | energy | ratio to optimum | "
+       "swept energy | path length | max speed | max \\|Ω\\| | max distance from the Bézier path "
+       "|\n|---|---|---|---|---|---|---|---|---|---|\n";
+  const Json& methods = e["methods"];
+  // In the registry's order (results.json's object is sorted by name), then any other.
+  std::vector<std::string> order;
+  for (const MethodEntry& entry : method_registry())
+    if (methods.contains(entry.name)) order.push_back(entry.name);
+  for (auto it = methods.begin(); it != methods.end(); ++it)
+    if (std::find(order.begin(), order.end(), it.key()) == order.end()) order.push_back(it.key());
+  for (const std::string& name : order) {
+    const Json& m = methods[name];
+    r << "| " << name << " | ";
+    if (m["status"] != "ok") {
+      r << "failed: " << m["reason"].get<std::string>() << " | | | | | | | | |\n";
+      continue;
+    }
+    auto opt = [](const Json& v, int digits) {
+      return v.is_null() ? std::string("–") : fmt::format("{:.{}f}", v.get<double>() + 0.0, digits);
+    };
+    r << (m["meets_constraints"].get<bool>() ? "yes" : "**no**") << " | "
+      << g3(m["residual_position"]) << " / " << g3(m["residual_rotation"]) << " / "
+      << g3(m["residual_velocity"]) << " / " << g3(m["residual_angular_velocity"]) << " | "
+      << fmt::format("{:.5g}", m["energy_acc"].get<double>()) << " | " << opt(m["energy_ratio"], 4)
+      << " | " << fmt::format("{:.5g}", m["energy_swept"].get<double>()) << " | "
+      << f3(m["path_length"]) << " | " << f3(m["max_speed"]) << " | " << f3(m["max_angular_speed"])
+      << " | " << opt(m["path_deviation"], 3) << " |\n";
+  }
+  if (methods.contains("zefran_kumar") && methods["zefran_kumar"]["status"] == "ok" &&
+      !methods["zefran_kumar"]["energy_error"].is_null())
+    r << "\nThe optimum's discretisation error (|E_K − E_2K|, the spans halved): "
+      << g3(methods["zefran_kumar"]["energy_error"]) << ".\n";
+  return r.str();
+}
+
+// The energy ratios of every method on every example, set against Section 6's finding that its
+// motions look similar to those of [33], [34].
+std::string energy_ratio_table(const Json& examples) {
+  std::ostringstream r;
+  std::vector<std::string> names;
+  for (const MethodEntry& entry : method_registry()) names.push_back(entry.name);
+  r << "## The methods against the optimum\n\n"
+    << "Covariant-acceleration energy of each method relative to `zefran_kumar` (the least-energy "
+       "motion through the same constraints, for the example's body); ✗ marks a method that "
+       "misses a constraint, – one that failed.\n\n| example |";
+  for (const std::string& n : names) r << " " << n << " |";
+  r << "\n|---|";
+  for (std::size_t i = 0; i < names.size(); ++i) r << "---|";
+  r << "\n";
+  double lo = 0, hi = 0;
+  bool any = false;
+  for (auto it = examples.begin(); it != examples.end(); ++it) {
+    r << "| " << it.key() << " |";
+    const Json& methods = it.value()["methods"];
+    for (const std::string& n : names) {
+      if (!methods.contains(n) || methods[n]["status"] != "ok" || methods[n]["energy_ratio"].is_null()) {
+        r << " – |";
+        continue;
+      }
+      const double ratio = methods[n]["energy_ratio"].get<double>();
+      r << " " << fmt::format("{:.3f}", ratio) << (methods[n]["meets_constraints"].get<bool>() ? "" : " ✗")
+        << " |";
+      if (n == "g4_bezier") {
+        lo = any ? std::min(lo, ratio) : ratio;
+        hi = any ? std::max(hi, ratio) : ratio;
+        any = true;
+      }
+    }
+    r << "\n";
+  }
+  if (any)
+    r << "\nThe paper's Bézier motion (`g4_bezier`) takes " << fmt::format("{:.2f}", lo) << "–"
+      << fmt::format("{:.2f}", hi)
+      << " times the least covariant-acceleration energy on these examples. Section 6 finds its "
+         "results \"visually very similar in form\" to those of [34] and \"similar to those "
+         "shown in [33]\"; the energy that those sources minimise measures how far from their optimum "
+         "the motions are. The per-example tables above give the other metrics.\n\n";
+  return r.str();
+}
+
+}  // namespace
 
 std::string reproduction_report(const Json& results, const ReportData& data,
                                 const std::string& examples_path) {
@@ -269,14 +367,17 @@ std::string reproduction_report(const Json& results, const ReportData& data,
         << g3(mm["end_errors"]["t1"]["Omega_error"]) << " | " << g3(wp) << " / " << g3(wr) << " | "
         << f3(mm["path_length"]) << " | " << g3(mm["max_deviation_from_bezier"]) << " |\n";
     }
+    r << method_table(e);
     r << "\n![" << name << "](figures/" << name << ".png)\n\n"
-      << "*Figure: path of the reference point (Bézier, slerp, matrix method) with the body frames "
+      << "*Figure: path of the reference point (Bézier, slerp, matrix method, Belta–Kumar and "
+         "the Žefran–Kumar optimum) with the body frames "
          "of the Bézier motion at t = i/n and the control poses' frames (generated by "
          "`g4motion reproduce --figures`, `scripts/figures.py`).*\n\n";
   }
 
   // What does not reproduce: the finite differences (measured here, compared with the figures
   // errata.md reports), then the notes of the examples document.
+  r << energy_ratio_table(ex);
   r << "## What does not reproduce (and what had to be inferred)\n\n";
   r << "1. **\"Matched exactly\" by finite differences.** Section 6 says the tables were derived "
        "by "
@@ -332,7 +433,17 @@ std::string reproduction_report(const Json& results, const ReportData& data,
        "exact "
        "(from Rᵀ A′ − A′ᵀ R = Ω_b P + P Ω_b); they were checked against central differences with "
        "h = 1e-5. This is a standard matrix-space construction, not the optimized matrix-metric "
-       "motions of the papers the examples come from ([33], [34]).\n\n"
+       "motions of the papers the examples come from ([33], [34]).\n"
+    << "- **the comparison methods** (the tables \"Every comparison method\"): the methods of "
+       "`g4motion compare`, each built from the example's constraints (not from the Bézier "
+       "control poses): `g4_bezier` (this paper, as `g4motion solve` builds it), `g4_bspline`, "
+       "`slerp_same_poses` (= slerp above), `screw_bezier` and `product_bezier` (Lie-group de "
+       "Casteljau on SE(3) and SO(3) × R³), `belta_kumar` (Belta & Kumar [34]: the Hermite "
+       "interpolant of the 4×4 matrices projected onto SE(3) with the body's inertia) and "
+       "`zefran_kumar` (Žefran & Kumar [33]: the least covariant-acceleration energy through the "
+       "same constraints, solved numerically). The metrics are those of `g4motion compare` "
+       "(README, \"Comparing methods\"); the timings it also reports are left out here so that "
+       "the package is the same on every run.\n\n"
     << "Errors in the comparison tables are Euclidean norms; pose errors are the distance of the "
        "reference point and the rotation angle between the motion's and the constraint's pose at "
        "each "

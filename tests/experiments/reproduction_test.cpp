@@ -2,7 +2,9 @@
 // three examples of Section 6 reproduce the printed control poses to the printed rounding, the
 // exact derived properties meet the constraints while the h = 0.001 finite differences do not, the
 // variants and the report notes come from the examples document (no example is special by name),
-// the placeholder substitution, and every new key of the document is validated with a JSON pointer.
+// the placeholder substitution, every new key of the document is validated with a JSON pointer, and
+// the comparison methods of `g4motion compare` run on each example with their metrics (the
+// optimum least, the energies those of the motions).
 #include "g4motion/experiments/reproduction.hpp"
 
 #include <gtest/gtest.h>
@@ -12,11 +14,13 @@
 #include <functional>
 #include <string>
 
+#include "g4motion/experiments/compare.hpp"
 #include "g4motion/experiments/report.hpp"
 #include "g4motion/io/errors.hpp"
 #include "g4motion/io/files.hpp"
 #include "g4motion/io/spec.hpp"
 #include "g4motion/motion/bezier.hpp"
+#include "g4motion/motion/metrics.hpp"
 
 namespace g4motion::experiments {
 namespace {
@@ -117,6 +121,67 @@ TEST(Reproduction, ExactPropertiesMeetTheConstraintsFiniteDifferencesDoNot) {
     EXPECT_LE(cmp["matrix"]["derivative_check_vs_central_fd"].get<double>(), 1e-5) << name;
   }
   EXPECT_NE(reproduction().report.find("**Our measurements agree**"), std::string::npos);
+}
+
+TEST(Reproduction, EveryComparisonMethodRunsAndTheOptimumHasTheLeastEnergy) {
+  for (const auto& [name, e] : reproduction().results["examples"].items()) {
+    const Json& methods = e["methods"];
+    ASSERT_EQ(methods.size(), method_registry().size()) << name;
+    for (const MethodEntry& entry : method_registry()) {
+      ASSERT_TRUE(methods.contains(entry.name)) << name << " " << entry.name;
+      EXPECT_EQ(methods[entry.name]["status"], "ok") << name << " " << entry.name;
+      EXPECT_FALSE(methods[entry.name].contains("construct_us")) << "timings vary between runs";
+    }
+    const Json& opt = methods["zefran_kumar"];
+    const double e_opt = opt["energy_acc"].get<double>();
+    const double err = opt["energy_error"].get<double>();
+    EXPECT_DOUBLE_EQ(opt["energy_ratio"].get<double>(), 1.0) << name;
+    EXPECT_LE(err, 1e-4 * e_opt) << name;
+    for (const auto& [method, m] : methods.items()) {
+      EXPECT_DOUBLE_EQ(m["energy_ratio"].get<double>(),
+                       m["energy_acc"].get<double>() / e_opt) << name << " " << method;
+      // Every method is built from the example's constraints and meets them, except the slerp on
+      // the Bézier control poses, which misses the end velocities (the paper's own comparison).
+      const bool slerp = method == "slerp_same_poses";
+      EXPECT_EQ(m["meets_constraints"].get<bool>(), !slerp) << name << " " << method;
+      if (slerp) {
+        EXPECT_GT(m["residual_velocity"].get<double>(), 1e-3) << name;
+      }
+      // Nothing that meets the constraints has less energy than the optimum beyond its
+      // discretisation error.
+      if (!slerp) {
+        EXPECT_GE(m["energy_acc"].get<double>(), e_opt - 2 * err) << name << " " << method;
+      }
+      EXPECT_LE(m["world_frame_defect"].get<double>(), 1e-9) << name << " " << method;
+    }
+    // g4_bezier is the motion of the reproduction: its row is that motion's (independent of the
+    // compare path: the energy by metrics.hpp's default quadrature on the solved control poses).
+    const Json& bz = methods["g4_bezier"];
+    std::vector<Pose<double>> poses;
+    for (const Json& p : e["control_poses"]) {
+      Pose<double> q;
+      for (int k = 0; k < 8; ++k) q[k] = p[static_cast<std::size_t>(k)].get<double>();
+      poses.push_back(q);
+    }
+    const BezierMotion<double> bez(poses, e["domain"][0].get<double>(), e["domain"][1].get<double>());
+    const io::SolveSpec spec = io::parse_spec(example_solve_spec(examples_doc()["examples"][name]));
+    const Body body = io::body_or_default(spec);
+    EXPECT_NEAR(bz["energy_acc"].get<double>(), covariant_acceleration_energy(bez, body),
+                1e-7 * bz["energy_acc"].get<double>()) << name;
+    EXPECT_NEAR(bz["path_length"].get<double>(), e["comparison"]["bezier"]["path_length"].get<double>(),
+                1e-3 * bz["path_length"].get<double>()) << name;
+    EXPECT_EQ(bz["path_deviation"].get<double>(), 0.0) << name;
+    EXPECT_NEAR(e["body"]["mass"].get<double>(), body.mass, 0.0) << name;
+    // The figures get the paths of the two methods from the literature.
+    for (const char* m : {"belta_kumar", "zefran_kumar"})
+      EXPECT_EQ(e["samples"][m]["reference"].size(), e["samples"]["bezier"]["reference"].size())
+          << name << " " << m;
+  }
+  // Example 1's block is the document's (sides 1, 2, 3, mass 1): I = m/12 (b² + c², a² + c², a² + b²).
+  const Json& inertia = reproduction().results["examples"]["example1"]["body"]["inertia"];
+  EXPECT_NEAR(inertia[0][0].get<double>(), 13.0 / 12.0, 1e-15);
+  EXPECT_NEAR(inertia[2][2].get<double>(), 5.0 / 12.0, 1e-15);
+  EXPECT_NE(reproduction().report.find("### Every comparison method"), std::string::npos);
 }
 
 TEST(Reproduction, VariantIsAnExtraSolveComparedWithThePrintedPoses) {

@@ -13,9 +13,9 @@
 //   slerp_same_poses  SlerpMotion on the g4_bezier control poses (the paper's own comparison,
 //                     Section 3; it misses the end velocities).
 //   screw_bezier, product_bezier   fitting/lie_methods.hpp (piecewise cubic, SE(3) and SO(3)×R³).
-//   belta_kumar       fitting/matrix_methods.hpp, when that header exists at build time.
+//   belta_kumar       fitting/matrix_methods.hpp (Belta & Kumar 2002, the projected Hermite).
 //   zefran_kumar      fitting/optimal_motion.hpp (the reference optimum, Ceres; with the half-step
-//                     solve for its discretisation error), when that header exists at build time.
+//                     solve for its discretisation error).
 // kDefaultMethods is every registered method but zefran_kumar (expensive: ask for it by name).
 //
 // METRICS (compare_problem; one MethodRow per method, columns of results.csv):
