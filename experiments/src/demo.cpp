@@ -115,7 +115,7 @@ DemoReport lemma_2_4_demo() {
   const MV RPR = act(R, P);
   out << "  R\xCC\x84PR = " << RPR << "   w = " << weight(RPR) << '\n';
   out.check("w(R\xCC\x84PR) = 1 exactly", weight(RPR) == L(Q(1)));
-  const MV S = R * T;  // rotate about the origin, then translate through d (errata.md)
+  const MV S = R * T;  // rotate about the origin, then translate through d (conventions.md)
   const MV SPS = act(S, P);
   out << "  S = RT:  S\xCC\x84PS = " << SPS << '\n';
   out << "  w(S\xCC\x84PS) = " << weight(SPS) << '\n';

@@ -519,7 +519,7 @@ Json reproduce_example(const Json& e, const std::string& ptr) {
   }
   out["frames"] = frames;
 
-  // The reconstructions (errata.md, "The examples as reconstructed").
+  // The reconstructions (conventions.md, "The examples' inputs as reconstructed").
   Json notes = Json::object();
   if (printed && spec.poses.size() > 2) {
     // Interior poses as implied by the printed control poses: S(t_k) of the printed motion.

@@ -111,7 +111,7 @@ TEST(Reproduction, ExactPropertiesMeetTheConstraintsFiniteDifferencesDoNot) {
     EXPECT_GT(fb, tp) << name;
     EXPECT_GT(fb, c) << name;
     EXPECT_GT(c, d["exact"]["worst_v_Omega"].get<double>()) << name;
-    // The figures errata.md reports, which the document carries, agree to 10%.
+    // The figures conventions.md reports, which the document carries, agree to 10%.
     for (const auto& [scheme, v] : examples_doc()["examples"][name]["errata_fd_deviations"].items())
       EXPECT_NEAR(d[scheme]["worst_v_Omega"].get<double>(), v.get<double>(), 0.1 * v.get<double>())
           << name << " " << scheme;
@@ -184,6 +184,23 @@ TEST(Reproduction, EveryComparisonMethodRunsAndTheOptimumHasTheLeastEnergy) {
   EXPECT_NE(reproduction().report.find("### Every comparison method"), std::string::npos);
 }
 
+TEST(Reproduction, TheReadySpecsAreTheExamplesSolveSpecs) {
+  // papers/mullineux2018/specs/NAME.json are ready `g4motion solve` inputs: exactly the solve spec
+  // of each example (so they cannot drift from examples.json), and they solve to its control poses.
+  for (const auto& [name, e] : examples_doc()["examples"].items()) {
+    const Json ready = io::parse_spec_text(
+        io::read_text_file(source_dir() + "/papers/mullineux2018/specs/" + name + ".json"));
+    EXPECT_EQ(ready, example_solve_spec(e)) << name;
+    const io::MotionFile file = io::solve(io::parse_spec(ready));
+    const Json& cp = reproduction().results["examples"][name]["control_poses"];
+    ASSERT_EQ(file.control_poses.size(), cp.size()) << name;
+    for (std::size_t i = 0; i < cp.size(); ++i)
+      for (int k = 0; k < 8; ++k)
+        EXPECT_EQ(file.control_poses[i][k], cp[i][static_cast<std::size_t>(k)].get<double>())
+            << name << " " << i << " " << k;
+  }
+}
+
 TEST(Reproduction, VariantIsAnExtraSolveComparedWithThePrintedPoses) {
   const Json& n = reproduction().results["examples"]["example1"]["notes"]["text_rounded_end_pose"];
   EXPECT_EQ(n["angle"], Json(1.959));
@@ -250,7 +267,7 @@ TEST(Reproduction, ReportNotesAreNumberedDataAndTheErrataAreCompared) {
   const ReproductionResult r = reproduce_examples(doc, "examples.json");
   EXPECT_EQ(r.results, reproduction().results);  // the report data changes the report only
   EXPECT_EQ(r.report.find("\n2. "), std::string::npos);
-  EXPECT_EQ(r.report.find("The reproduction notes (errata.md)"), std::string::npos);
+  EXPECT_EQ(r.report.find("The project's conventions (papers/mullineux2018/conventions.md"), std::string::npos);
   EXPECT_NE(r.report.find("**Our measurements do not all agree**"), std::string::npos);
   for (const char* name : {"example1", "example2", "example3"})
     doc["examples"][name].erase("errata_fd_deviations");

@@ -1,4 +1,4 @@
-// Theorem 5.1 (Mullineux, Cripps & Cross 2018, eqs. (10)–(15)) and its closed form (errata.md).
+// Theorem 5.1 (Mullineux, Cripps & Cross 2018, eqs. (10)–(15)) and its closed form (conventions.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -129,7 +129,7 @@ TEST(EndConstruction, LimitOmegaToZeroIsPureTranslation) {
   const Pose<double> s0 = Pose<double>::from_position_axis_angle(V3(1, 0, 2), normalized_axis(V3(0, 1, 1)), 1.1);
   const V3 v(2, -1, 0.5), dir(0.3, 0.4, -0.5);
   const double rate = 3;
-  const Pose<double> limit = s0 * Pose<double>::translation(v / rate);  // errata.md
+  const Pose<double> limit = s0 * Pose<double>::translation(v / rate);  // conventions.md
   EXPECT_LT(max_diff(end_control_pose(s0, V3::Zero(), v, V3::Zero().eval(), rate), limit), 1e-15);
   EXPECT_LT(max_diff(end_control_pose_theorem51(s0, V3::Zero(), v, V3::Zero().eval(), rate), limit), 1e-15);
   for (double h : {1e-2, 1e-4, 1e-6, 1e-8}) {

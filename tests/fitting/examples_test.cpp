@@ -1,5 +1,5 @@
 // The three worked examples of Mullineux, Cripps & Cross (2018), Section 6, from
-// papers/mullineux2018/examples.json (inputs as reconstructed in errata.md; printed control poses
+// papers/mullineux2018/examples.json (inputs as reconstructed in conventions.md; printed control poses
 // and Tables 1–3), and the interpolation properties they rely on.
 #include <gtest/gtest.h>
 
@@ -39,7 +39,7 @@ std::vector<PoseConstraint> constraints_of(const json& ex) {
   for (const json& p : ex.at("poses")) {
     PoseConstraint k;
     k.t = p.at("t").get<double>();
-    // Pose (r, a, γ) = R(a, γ) T(r), axis normalized (errata.md, Section 6).
+    // Pose (r, a, γ) = R(a, γ) T(r), axis normalized (conventions.md, Section 6).
     k.pose = Pose<double>::from_position_axis_angle(vec(p.at("position")), normalized_axis(vec(p.at("axis"))),
                                                     p.at("angle").get<double>());
     if (p.contains("velocity")) k.twist = Twist{vec(p.at("velocity")), vec(p.at("angular_velocity"))};
@@ -132,7 +132,7 @@ TEST(PaperExamples, Example2PlanarQuarticMeetsConstraints) {
 }
 
 TEST(PaperExamples, FiniteDifferencesOfTheTablesAreNotExact) {
-  // errata.md: the tables agree with exact derivatives, not with step-0.001 differences. Report
+  // conventions.md: the tables agree with exact derivatives, not with step-0.001 differences. Report
   // the central-difference error of example 3's end velocity (the motion is extrapolated).
   const json ex = load_examples().at("examples").at("example3");
   const BezierMotion<double> m = solve(ex);

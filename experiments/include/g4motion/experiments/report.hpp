@@ -1,7 +1,7 @@
 // The report of the reproduction (report.md) and the small template language its notes are
 // written in. The prose that belongs to particular examples — what the paper does not print, what
 // had to be inferred — is data of the examples document, not code:
-//   "errata_fd_note": TEMPLATE   the report's quotation of the finite-difference figures errata.md
+//   "errata_fd_note": TEMPLATE   the report's quotation of the finite-difference figures conventions.md
 //                                reports (after the table of measured deviations);
 //   "report_notes": [TEMPLATE]   the further paragraphs of "What does not reproduce", numbered
 //                                2, 3, ... in this order.
@@ -30,7 +30,7 @@ std::string substitute_placeholders(const std::string& text, const io::Json& val
 struct ReportData {
   std::optional<std::string> errata_fd_note;
   std::vector<std::string> notes;
-  /// example name → scheme (forward_backward, three_point, central) → errata.md's figure.
+  /// example name → scheme (forward_backward, three_point, central) → conventions.md's figure.
   std::map<std::string, std::map<std::string, double>> errata_fd_deviations;
 };
 ReportData read_report_data(const io::Json& examples_doc);

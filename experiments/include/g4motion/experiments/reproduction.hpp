@@ -21,7 +21,7 @@
 //                            FIELDs (position, axis, angle, velocity, angular_velocity) replaced;
 //                            results.json gets notes/N = {FIELD: VALUE, ...,
 //                            "worst_control_pose_difference": ..};
-//   "errata_fd_deviations"   the worst finite-difference deviations errata.md reports for the
+//   "errata_fd_deviations"   the worst finite-difference deviations conventions.md reports for the
 //                            example, {"forward_backward": x, "three_point": x, "central": x}
 //                            (any of them), which the report compares with the measured ones.
 // No example is treated specially by its name.

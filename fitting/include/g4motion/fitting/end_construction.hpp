@@ -8,13 +8,13 @@
 // far end (M + 1 knots). Everything below takes the rate m; see bezier_end_rate() and
 // bspline_end_rates().
 //
-// Conventions (errata.md): k = Ω/|Ω|, w1 = (v·k)k, w0 = v − w1, i = w0/|w0|, j = k × i,
+// Conventions (conventions.md): k = Ω/|Ω|, w1 = (v·k)k, w0 = v − w1, i = w0/|w0|, j = k × i,
 // ρ0 = |w0|/|Ω|, c0 = q0 + ρ0 j; sin β0 = |Ω|/(2m) (eq. (15)), cos β0 > 0 by default;
 // T0 = 1 + ½εe0c0 (eq. (11)), R0 = cos β0 + sin β0 b (eq. (12)) with b = k1e23 + k2e31 + k3e12;
 // the axial translation (eq. (13), corrected by the erratum) is T = 1 + εαe0k with
 // α = v·k/(2m cos β0); S1 = S0 T̄0 R0 T0 T (eq. (10)).
 //
-// The equivalent closed form (errata.md): S1 = S0 T̄q X Tq with Tq = T(q0) and
+// The equivalent closed form (conventions.md): S1 = S0 T̄q X Tq with Tq = T(q0) and
 //   X = cos β0 + (Ω/2m)·(e23, e31, e12) + εe0 v/(2m) + ε (Ω·v)/(4m² cos β0) ω.
 // It is what end_control_pose() evaluates: it has no division by |Ω| or |w0| and so is
 // continuous through the limits Ω → 0 (S1 = S0 T(v/m), pure translation), v ∥ Ω (screw about
@@ -22,7 +22,7 @@
 // eqs. (10)–(15) literally (with c0 − q0 = Ω × v/|Ω|², which is ρ0 j and stays defined at
 // w0 = 0) and serves as the independent check.
 //
-// The solution family (errata.md, "Where the construction breaks down"): with Y = S̄0 S1 and
+// The solution family (conventions.md, "Where the construction breaks down"): with Y = S̄0 S1 and
 // S0 unit, the constraints fix the bivector part of Tq Y T̄q to (Ω/2m)·b + εe0 v/(2m); its scalar
 // and εω parts (equal to those of Y) are free. Unit S1 forces the scalar to ±cos β0 and the εω
 // part to (Ω·v)/(4m² scalar); any other choice (e.g. scalar 1) gives a non-unit S1 that still
@@ -139,7 +139,7 @@ Pose<T> x_element(const Vector3<T>& v, const Vector3<T>& omega, const T& rate, c
 
 }  // namespace detail
 
-/// S1 by the closed form S0 T̄q X Tq (errata.md), with q0 the world position of the body point
+/// S1 by the closed form S0 T̄q X Tq (conventions.md), with q0 the world position of the body point
 /// `reference_point` under S0. v and Ω are derivatives with respect to the motion's parameter;
 /// `rate` is m (see the file comment). Throws InfeasibleEndError when |Ω| ≥ 2m.
 template <class T>
@@ -169,7 +169,7 @@ Pose<T> end_control_pose_theorem51(const Pose<T>& s0, const Vec3<T>& reference_p
   const T norm2 = angular_velocity.dot(angular_velocity);
   if (!(norm2 > T(0))) {
     // The limit Ω → 0: X = cos β0 + εe0 v/(2m), i.e. the pure translation S0 T(v/m) for
-    // cos β0 = 1 (errata.md).
+    // cos β0 = 1 (conventions.md).
     return s0 * detail::x_element(velocity, angular_velocity, rate, cb, T(0));
   }
   const T norm = sqrt(norm2);
@@ -219,7 +219,7 @@ EndFreeParts<T> unit_free_parts(const Vector3<T>& velocity, const Vec3<T>& angul
 }
 
 /// The far end by time reversal: S_{n−1} from S_n, v1, Ω1 is the start construction with
-/// (v, Ω) → (−v1, −Ω1) (errata.md, "The end t = 1").
+/// (v, Ω) → (−v1, −Ω1) (conventions.md, "Theorem 5.1", the far end).
 template <class T>
 Pose<T> far_end_control_pose(const Pose<T>& sn, const Vec3<T>& reference_point,
                              const Vec3<T>& velocity, const Vec3<T>& angular_velocity,

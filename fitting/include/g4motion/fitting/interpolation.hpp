@@ -12,7 +12,7 @@
 // knots of Piegl & Tiller (The NURBS Book, eq. (9.22)), P1 and P_N by Theorem 5.1 with the
 // B-spline end rates, and the remaining ones by a banded solve (O(N d²) time, O(N d) memory).
 //
-// Pose signs: S and −S are the same pose but give different motions (errata.md). The rule
+// Pose signs: S and −S are the same pose but give different motions (conventions.md). The rule
 // SignRule::as_given (default) keeps each pose's sign as it was built, i.e. the sign of
 // cos(γ/2) for a pose (r, a, γ) — this is what reproduces the paper's examples (example 3's mid
 // pose has γ = −32°, cos(γ/2) > 0). SignRule::continuous flips each pose after the first, in

@@ -1,7 +1,7 @@
 // Finite-difference estimates of motion derivatives, to compare with the exact ones — and with
 // the procedure of Mullineux, Cripps & Cross (2018), Section 6: velocities of the body origin and
 // of the points at unit distance along the body axes, by differences with step h = 0.001, from
-// which Ω is derived. The errata (errata.md, "Not reproducible") record that no such scheme
+// which Ω is derived. The conventions (conventions.md, "What cannot be reproduced") record that no such scheme
 // reproduces the printed tables exactly; exact derivatives do.
 #pragma once
 
