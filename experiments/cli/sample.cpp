@@ -28,7 +28,7 @@ namespace {
 constexpr const char* kSampleUsage =
     "usage: g4motion sample MOTION.json (--t t1,t2,... | --n N) [--point x,y,z] [--json | --csv FILE]\n"
     "  Evaluate a motion file at the parameters --t, or at N equally spaced parameters over its\n"
-    "  domain (--n), and print t, pose (8 coefficients 1, e01, e02, e03, e12, e13, e23, w), position\n"
+    "  domain (--n), and print t, pose (8 coefficients 1, εe01, εe02, εe03, e12, e13, e23, εω), position\n"
     "  and velocity of the reference point (or of --point, body coordinates), axis, angle and the\n"
     "  world angular velocity, from exact derivatives. MOTION.json '-' reads standard input.\n"
     "  --json prints a JSON array; --csv FILE writes one row per sample to FILE.\n"

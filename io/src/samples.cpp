@@ -42,8 +42,18 @@ MotionSample sample_motion(const AnyMotion& motion, double t, const Vector3<doub
                 "the weight S~S of the motion is (close to) zero at t = " + fmt_t(t) + " (relative weight " +
                     fmt::format("{:.3g}", k.relative_norm) +
                     "): the pose is degenerate there; check the signs of neighbouring control poses");
-  MotionSample s{t, k.pose, k.position, k.velocity, k.axis_angle.axis, k.angular_velocity_world,
-                 k.axis_angle.angle, k.axis_angle.axis_defined};
+  // x + 0.0 is x except that −0 becomes +0: no output prints a negative zero.
+  const auto unsigned_zero = [](Vector3<double> v) { return Vector3<double>(v.array() + 0.0); };
+  Pose<double> pose = k.pose;
+  for (int i = 0; i < 8; ++i) pose[i] += 0.0;
+  MotionSample s{t + 0.0,
+                 pose,
+                 unsigned_zero(k.position),
+                 unsigned_zero(k.velocity),
+                 unsigned_zero(k.axis_angle.axis),
+                 unsigned_zero(k.angular_velocity_world),
+                 k.axis_angle.angle + 0.0,
+                 k.axis_angle.axis_defined};
   if (!s.pose.is_finite() || !finite(s.position) || !finite(s.velocity) || !finite(s.axis) ||
       !finite(s.angular_velocity) || !std::isfinite(s.angle))
     throw Error(ExitStatus::invalid_input, "the motion overflows or is undefined at t = " + fmt_t(t));
@@ -69,7 +79,7 @@ Json samples_json(const std::vector<MotionSample>& samples) {
 
 std::string samples_csv(const std::vector<MotionSample>& samples) {
   std::string text =
-      "t,pose_1,pose_e01,pose_e02,pose_e03,pose_e12,pose_e13,pose_e23,pose_w,"
+      "t,pose_1,pose_εe01,pose_εe02,pose_εe03,pose_e12,pose_e13,pose_e23,pose_εω,"
       "position_x,position_y,position_z,velocity_x,velocity_y,velocity_z,"
       "axis_x,axis_y,axis_z,axis_defined,angle,angular_velocity_x,angular_velocity_y,angular_velocity_z\n";
   for (const auto& s : samples) {

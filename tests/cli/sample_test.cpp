@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -131,6 +133,34 @@ TEST_F(SampleCommand, CsvIsWrittenWhole) {
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "temporary file left: " << e.path();
   // A directory that does not exist: I/O error, status 1, nothing written.
   EXPECT_EQ(sample({f, "--n", "2", "--csv", (dir_ / "no/such/dir/x.csv").string()}).status, 1);
+}
+
+TEST_F(SampleCommand, NoOutputPrintsANegativeZero) {
+  // Control poses whose zeros are negative zeros (−0 · Bernstein sums stay −0): before the outputs
+  // normalized them, `sample` printed "-0" in the pose, position and axis.
+  const json m = {{"motion", "bezier"},
+                  {"degree", 1},
+                  {"control_poses",
+                   {{1, -0.0, -0.0, -0.0, -0.0, -0.0, -0.0, -0.0},
+                    {1, -0.0, -0.0, -0.0, -0.0, -0.0, -0.0, -0.0}}}};
+  const std::string f = write(m);
+  const std::string csv = (dir_ / "negzero.csv").string();
+  const Result text = sample({f, "--t", "0,0.5,1"});
+  const Result js = sample({f, "--t", "0,0.5,1", "--json"});
+  ASSERT_EQ(text.status, 0) << text.err;
+  ASSERT_EQ(js.status, 0) << js.err;
+  ASSERT_EQ(sample({f, "--t", "0,0.5,1", "--csv", csv}).status, 0);
+  std::ifstream in(csv);
+  const std::string csv_text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::string* out : {&text.out, &js.out, &csv_text}) {
+    // Every number that starts "-0" must be non-zero (−0.5 is fine, −0 and −0.0 are not).
+    for (std::size_t p = out->find("-0"); p != std::string::npos; p = out->find("-0", p + 1))
+      EXPECT_NE(std::strtod(out->c_str() + p, nullptr), 0.0)
+          << "negative zero in output: ..." << out->substr(p > 20 ? p - 20 : 0, 40);
+  }
+  // The header names the pose coefficients as the paper does.
+  EXPECT_EQ(csv_text.rfind("t,pose_1,pose_εe01,pose_εe02,pose_εe03,pose_e12,pose_e13,pose_e23,pose_εω,", 0),
+            0u);
 }
 
 TEST_F(SampleCommand, BSplineAndSlerpFiles) {
