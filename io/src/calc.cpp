@@ -3,6 +3,7 @@
 #include "g4motion/io/calc.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -114,6 +115,26 @@ std::optional<int> blade_mask(std::string_view name) {
   return mask;
 }
 
+// A blade named with distinct indices in any order (e31, e21, e102, ...): its mask and the sign of
+// the permutation that sorts the indices (e31 = −e13, since basis vectors anticommute).
+struct SignedBlade {
+  int mask;
+  bool negative;
+};
+std::optional<SignedBlade> signed_blade(std::string_view name) {
+  if (const auto m = blade_mask(name)) return SignedBlade{*m, false};
+  if (name.size() < 3 || name.size() > 5 || name[0] != 'e') return std::nullopt;
+  int mask = 0, inversions = 0;
+  for (std::size_t i = 1; i < name.size(); ++i) {
+    const int d = name[i] - '0';
+    if (d < 0 || d > 3 || (mask & (1 << d))) return std::nullopt;
+    mask |= 1 << d;
+    for (std::size_t j = i + 1; j < name.size(); ++j)
+      if (name[j] < name[i]) ++inversions;
+  }
+  return SignedBlade{mask, inversions % 2 == 1};
+}
+
 // For e31, e21, ...: the ascending name and the sign of the permutation, for a hint.
 std::optional<std::string> blade_hint(std::string_view name) {
   if (name.size() < 3 || name.size() > 5 || name[0] != 'e') return std::nullopt;
@@ -132,13 +153,13 @@ std::optional<std::string> blade_hint(std::string_view name) {
   return std::string(name) + " = " + (inversions % 2 ? "-" : "") + "e" + digits;
 }
 
-constexpr std::array<std::string_view, 7> kFunctions = {"rev",   "grade",      "inner", "outer",
-                                                        "limit", "translator", "point"};
+constexpr std::array<std::string_view, 9> kFunctions = {
+    "rev", "grade", "inner", "outer", "limit", "translator", "point", "rotor", "weight"};
 bool is_function(std::string_view name) {
   return std::find(kFunctions.begin(), kFunctions.end(), name) != kFunctions.end();
 }
 bool is_constant(std::string_view name) {
-  return name == "eps" || name == "w" || blade_mask(name).has_value();
+  return name == "eps" || name == "w" || signed_blade(name).has_value();
 }
 
 // ---- the evaluator ------------------------------------------------------------------------------
@@ -216,7 +237,7 @@ class Evaluator {
   MV name(const Node& n) {
     if (n.text == "eps") return from_scalar(L::epsilon());
     if (n.text == "w") return MV::blade(0b1111, L(T(1)));
-    if (const auto mask = blade_mask(n.text)) return MV::blade(*mask, L(T(1)));
+    if (const auto b = signed_blade(n.text)) return MV::blade(b->mask, L(T(b->negative ? -1 : 1)));
     if (const auto it = vars_.find(n.text); it != vars_.end()) return it->second;
     if (is_function(n.text)) {
       throw CalcEvalError(n.pos, "'" + n.text + "' is a function: call it as " + n.text + "(...)");
@@ -400,10 +421,11 @@ class Evaluator {
       }
       throw CalcEvalError(n.pos, "unknown function '" + n.text +
                                      "' (functions: rev, grade, inner, "
-                                     "outer, limit, point, translator)");
+                                     "outer, limit, point, translator, rotor, weight)");
     }
     const std::string& f = n.text;
-    if (f == "rev" || f == "limit") expect_arity(n, 1);
+    if (f == "rev" || f == "limit" || f == "weight") expect_arity(n, 1);
+    if (f == "rotor") expect_arity(n, 5);
     if (f == "grade" || f == "inner" || f == "outer") expect_arity(n, 2);
     if (f == "point" || f == "translator") expect_arity(n, 3);
     std::vector<MV> args;
@@ -424,6 +446,22 @@ class Evaluator {
       });
     }
     if (f == "limit") return limit(args[0], n);
+    if (f == "weight") return weight(args[0], n);
+    if (f == "rotor") {
+      // rotor(ax, ay, az, c, s) = c + s (ax e23 + ay e31 + az e12): eq. (3), the rotation through γ
+      // about the axis a when a is a unit vector, c = cos(γ/2) and s = sin(γ/2) (it is then a unit
+      // element, R̄R = c² + s²|a|² = 1; other arguments give the same even element, not unit).
+      std::array<L, 5> r;
+      for (std::size_t i = 0; i < 5; ++i)
+        r[i] = as_scalar(args[i], n.children[i].pos, "rotor() argument " + std::to_string(i + 1));
+      return guarded(n.pos, [&] {
+        MV out = MV::scalar(r[3]);
+        out += MV::blade(0b1100, r[4] * r[0]);   // e23
+        out += MV::blade(0b1010, -(r[4] * r[1]));  // e31 = −e13
+        out += MV::blade(0b0110, r[4] * r[2]);   // e12
+        return out;
+      });
+    }
     // point / translator: three scalar arguments.
     std::array<L, 3> v;
     for (std::size_t i = 0; i < 3; ++i) {
@@ -433,6 +471,18 @@ class Evaluator {
       if (f == "point") return g4motion::point(L(T(1)), v[0], v[1], v[2]);
       return g4motion::translator(v[0], v[1], v[2]);
     });
+  }
+
+  // w(P) of Section 2: the e0 coefficient W of a vector P = W e0 + X e1 + Y e2 + Z e3, as a scalar.
+  MV weight(const MV& x, const Node& n) {
+    for (int m = 0; m < kBladeCount; ++m) {
+      if (std::popcount(static_cast<unsigned>(m)) != 1 && !x[m].is_exact_zero()) {
+        throw CalcEvalError(n.pos, "weight: the argument must be a vector (W e0 + X e1 + Y e2 + Z e3), "
+                                   "but it has a " + blade_name(m) + " component (" +
+                                   x[m].to_string() + ")");
+      }
+    }
+    return MV::scalar(x[0b0001]);
   }
 
   MV limit(const MV& x, const Node& n) {

@@ -221,6 +221,33 @@ TEST(CalcEval, RotorOnAVector) {
   EXPECT_EQ(value("R = 3/5 + 4/5*e12; rev(R)*e0*R"), J(R"({"e0": {"0": "1"}})"));
 }
 
+TEST(CalcEval, SignedBladeNamesRotorAndWeight) {
+  // A blade named with its indices in any order is the signed ascending blade, checked against
+  // the product of its basis vectors (which anticommute).
+  EXPECT_EQ(value("e31"), J(R"({"e13": {"0": "-1"}})"));
+  EXPECT_EQ(value("e21 + e12"), J("{}"));
+  EXPECT_EQ(value("e31 - e3*e1"), J("{}"));
+  EXPECT_EQ(value("e102 - e1*e0*e2"), J("{}"));
+  EXPECT_EQ(value("e3210 - e3*e2*e1*e0"), J("{}"));
+  EXPECT_EQ(value("e2301 - e0123"), J("{}"));  // an even permutation
+  // rotor(ax, ay, az, c, s) = c + s (ax e23 + ay e31 + az e12), eq. (3).
+  EXPECT_EQ(value("rotor(0, 0, 1, 3/5, 4/5) - (3/5 + 4/5*e12)"), J("{}"));
+  EXPECT_EQ(value("rotor(1, 2, 2, 1, 1/3)"),
+            J(R"({"1": {"0": "1"}, "e23": {"0": "1/3"}, "e13": {"0": "-2/3"}, "e12": {"0": "2/3"}})"));
+  // About y, right-handed, cos(γ/2) = 3/5, sin(γ/2) = 4/5: z ↦ cos γ z + sin γ x with
+  // cos γ = c² − s² = −7/25, sin γ = 2cs = 24/25 (by hand).
+  EXPECT_EQ(value("R = rotor(0, 1, 0, 3/5, 4/5); rev(R)*e3*R"),
+            J(R"({"e1": {"0": "24/25"}, "e3": {"0": "-7/25"}})"));
+  EXPECT_EQ(value("R = rotor(0, 1, 0, 3/5, 4/5); rev(R)*R"), J(R"({"1": {"0": "1"}})"));
+  // weight(P) = w(P), the e0 coefficient of a vector (Section 2); the ε terms of a translated
+  // point are kept (Lemma 2.4: 1 − 7ε for the case below; Lemma 2.3's w(ŪPU) = w(P) to leading order).
+  EXPECT_EQ(value("weight(point(1, 2, 3))"), J(R"({"1": {"0": "1"}})"));
+  EXPECT_EQ(value("weight(2*e0 + e1 - e3)"), J(R"({"1": {"0": "2"}})"));
+  EXPECT_EQ(value("weight(e1)"), J("{}"));
+  EXPECT_EQ(value("u = 1*e1 + 2*e2; T = 1 + eps*e0*u; P = e0 + e1 + 3*e3; weight(rev(T)*P*T)"),
+            J(R"({"1": {"0": "1", "1": "-7"}})"));
+}
+
 TEST(CalcEval, Lemma24TranslatedPoint) {
   // Proof of Lemma 2.4: T = 1 + eps e0 u, P = e0 + v,
   //   rev(T) P T = [1 - eps u^2 - 2 eps (u.v)] e0 + (2u + v) - eps u v u.
@@ -370,8 +397,11 @@ TEST(CalcErrors, EvaluationErrors) {
       {"limit(e0*e0)", "negative powers", "  limit(e0*e0)\n  ^\n"},
       {"limit(e1/eps + 1)", "negative powers", nullptr},
       {"x + 1", "unknown name 'x'", "  x + 1\n  ^\n"},
-      {"1 + e21", "-e12", "  1 + e21\n      ^\n"},
-      {"e31", "-e13", nullptr},
+      {"e11", "unknown name 'e11'", nullptr},
+      {"weight(e12)", "must be a vector", nullptr},
+      {"weight(1 + e0)", "has a 1 component", nullptr},
+      {"rotor(0, 0, 1, 3/5)", "argument", nullptr},
+      {"rotor(e1, 0, 1, 3/5, 4/5)", "scalar", nullptr},
       {"e4", "unknown name", nullptr},
       {"epsilon", "unknown name", nullptr},
       {"foo(1)", "unknown function 'foo'", nullptr},

@@ -4,10 +4,13 @@
 // the JSON back, and format an error with a caret under the offending character. The syntax is in
 // calc_parser.hpp. Nothing here prints.
 //
-// Names: eps; the blades e0 e1 e2 e3 e01 ... e0123 (ascending indices), w = e0123; variables
+// Names: eps; the blades e0 e1 e2 e3 e01 ... e0123 (ascending indices; indices in another order
+// name the signed blade, e31 = −e13, e102 = −e012), w = e0123; variables
 // assigned by `name = expr`. Functions: rev(x), grade(x, k), inner(x, y) = (xy+yx)/2,
 // outer(x, y) = (xy-yx)/2, limit(x) (ε → 0), point(x, y, z) = e0 + x e1 + y e2 + z e3,
-// translator(x, y, z) = 1 + ε e0 (x e1 + y e2 + z e3)/2.
+// translator(x, y, z) = 1 + ε e0 (x e1 + y e2 + z e3)/2, rotor(ax, ay, az, c, s) =
+// c + s (ax e23 + ay e31 + az e12) (eq. (3): a unit rotor for a unit axis and c² + s² = 1),
+// weight(P) = the e0 coefficient of a vector P (the paper's w(P), Section 2).
 //
 // Division by a scalar series that is not an exact monomial c·ε^k gives a series: each quotient
 // coefficient is kept to kDivisionTerms powers of ε past its valuation and carries its O(ε^N)
