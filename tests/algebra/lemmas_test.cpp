@@ -65,7 +65,7 @@ struct Rng {
     static const std::array<std::array<int, 4>, 5> axes = {
         {{1, 2, 2, 3}, {2, 3, 6, 7}, {1, 4, 8, 9}, {2, 6, 9, 11}, {4, 4, 7, 9}}};
     const auto [p, h] = cs[static_cast<std::size_t>(uniform(0, 3))];
-    const int q = [&] {  // the other leg: h² − p²
+    const int q = [p = p, h = h] {  // the other leg: h² − p² (bindings copied: clang 14 cannot capture them)
       int k = 1;
       while (k * k != h * h - p * p) ++k;
       return k;

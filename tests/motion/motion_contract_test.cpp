@@ -178,7 +178,7 @@ TYPED_TEST(MotionContract, DerivativesAgreeWithCentralDifferencesOfTheOrderBelow
       }
     }
     EXPECT_THROW(m.derivative(m.t0(), -1), std::invalid_argument);
-    if (M::kMaxDerivativeOrder < kAnyDerivativeOrder) {
+    if constexpr (M::kMaxDerivativeOrder < kAnyDerivativeOrder) {
       EXPECT_THROW(m.derivative(m.t0(), M::kMaxDerivativeOrder + 1), std::invalid_argument);
     }
   }

@@ -10,12 +10,28 @@
 #include <string>
 #include <string_view>
 
-// Whether the vector kernels are compiled at all (GCC's vector extensions and target attributes on
-// x86-64).
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+// Whether the vector kernels are compiled at all: on x86-64 with GCC 12 or later, or clang 14 or
+// later. Both have what the kernels use: target attributes with the x86 intrinsics, vector_size
+// types with element-wise arithmetic, comparisons and ?:, __builtin_shufflevector (in GCC since
+// 12), #pragma GCC unroll and __builtin_cpu_supports. Elsewhere only the scalar twins are built
+// (instruction_set_compiled says which).
+#if defined(__x86_64__) && \
+    ((defined(__clang__) && __clang_major__ >= 14) || (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 12))
 #define G4MOTION_HAVE_VECTOR_EXTENSIONS 1
 #else
 #define G4MOTION_HAVE_VECTOR_EXTENSIONS 0
+#endif
+
+// The functions that dispatch to the kernels (Pose::product_with, Multivector::product) and the
+// steps of a flattened vectorized product (multivector.hpp) are inlined into their callers, so
+// that a product costs one call, of the kernel: GCC 12 does so by itself (its flatten is
+// recursive); clang 14 does not (its flatten inlines one level only, and the written-out scalar
+// product of the generic branch exceeds its inlining threshold: the pose product then took three
+// calls and about 25% longer).
+#if defined(__clang__)
+#define G4MOTION_DETAIL_INLINE_DISPATCH __attribute__((always_inline))
+#else
+#define G4MOTION_DETAIL_INLINE_DISPATCH
 #endif
 
 namespace g4motion {
@@ -38,6 +54,36 @@ inline InstructionSet instruction_set_limit() {
   }();
   return limit;
 }
+
+/// Whether this build compiled the kernels for `isa` (the compiler's part; what the processor and
+/// G4MOTION_ISA allow is instruction_set_supported): generic always, avx2_fma and avx512 when
+/// G4MOTION_HAVE_VECTOR_EXTENSIONS.
+constexpr bool instruction_set_compiled(InstructionSet isa) noexcept {
+  return isa == InstructionSet::generic || G4MOTION_HAVE_VECTOR_EXTENSIONS;
+}
+
+/// The widest instruction set whose kernels this build compiled.
+constexpr InstructionSet widest_compiled_instruction_set() noexcept {
+  return instruction_set_compiled(InstructionSet::avx512) ? InstructionSet::avx512 : InstructionSet::generic;
+}
+
+#define G4MOTION_DETAIL_STRINGIFY_(x) #x
+#define G4MOTION_DETAIL_STRINGIFY(x) G4MOTION_DETAIL_STRINGIFY_(x)
+/// The compiler that built the kernels, e.g. "clang 14.0.6" or "GCC 12.2.0", for reports next to
+/// instruction_set_compiled.
+constexpr std::string_view kernel_compiler() noexcept {
+#if defined(__clang__)
+  return "clang " G4MOTION_DETAIL_STRINGIFY(__clang_major__) "." G4MOTION_DETAIL_STRINGIFY(
+      __clang_minor__) "." G4MOTION_DETAIL_STRINGIFY(__clang_patchlevel__);
+#elif defined(__GNUC__)
+  return "GCC " G4MOTION_DETAIL_STRINGIFY(__GNUC__) "." G4MOTION_DETAIL_STRINGIFY(
+      __GNUC_MINOR__) "." G4MOTION_DETAIL_STRINGIFY(__GNUC_PATCHLEVEL__);
+#else
+  return "unknown compiler";
+#endif
+}
+#undef G4MOTION_DETAIL_STRINGIFY
+#undef G4MOTION_DETAIL_STRINGIFY_
 
 namespace instruction_set_detail {
 /// Whether the kernels may use AVX-512F: the processor and its operating system support it and
@@ -73,11 +119,17 @@ inline bool instruction_set_supported(InstructionSet isa) {
   return false;
 }
 
+namespace instruction_set_detail {
+/// The choice of best_instruction_set (out of line, so that the callers of the products that
+/// dispatch on it stay small enough for clang to inline them).
+[[gnu::noinline]] inline InstructionSet choose_best_instruction_set() {
+  return avx512f_usable() ? InstructionSet::avx512 : avx2_fma_usable() ? InstructionSet::avx2_fma : InstructionSet::generic;
+}
+}  // namespace instruction_set_detail
+
 /// The widest instruction set the kernels may use here (chosen once).
 inline InstructionSet best_instruction_set() {
-  static const InstructionSet best = instruction_set_detail::avx512f_usable()    ? InstructionSet::avx512
-                                     : instruction_set_detail::avx2_fma_usable() ? InstructionSet::avx2_fma
-                                                                                 : InstructionSet::generic;
+  static const InstructionSet best = instruction_set_detail::choose_best_instruction_set();
   return best;
 }
 

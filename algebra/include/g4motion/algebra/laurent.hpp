@@ -434,7 +434,7 @@ class Laurent {
   // stored as given, not trimmed); every entry of both arrays is read.
   // `isa` as for gather_exact_monomials; with AVX-512 or AVX2 the arrays are read as whole vectors.
   template <std::size_t N>
-  static void assign_exact_monomial_pairs(std::span<Laurent, N> out, const int* valuations, const T* terms,
+  G4MOTION_DETAIL_INLINE_DISPATCH static void assign_exact_monomial_pairs(std::span<Laurent, N> out, const int* valuations, const T* terms,
                                           std::uint32_t present, std::uint32_t two,
                                           [[maybe_unused]] InstructionSet isa = InstructionSet::generic)
     requires(std::is_trivially_copyable_v<T> && N <= 32)
@@ -808,9 +808,9 @@ class Laurent {
   static constexpr long long kExactPrecisionQword = static_cast<long long>(kExact) << 32;
   static constexpr long long kInlineCapacityQword = 2LL << 32;
 
-  // The minimum (or maximum) of 16 int32 lanes, by butterfly shuffles (in GCC's vector extensions:
-  // GCC 12's _mm512_reduce_* and _mm512_min_epi32 read an undefined vector and trip
-  // -Wmaybe-uninitialized).
+  // The minimum (or maximum) of 16 int32 lanes, by butterfly shuffles (in the vector extensions
+  // that GCC 12 and clang 14 share: GCC 12's _mm512_reduce_* and _mm512_min_epi32 read an
+  // undefined vector and trip -Wmaybe-uninitialized).
   template <bool kMax>
   __attribute__((target("avx512f"), always_inline)) static int reduce_epi32_avx512(__m512i x) {
     typedef int v16si __attribute__((vector_size(64)));
@@ -818,10 +818,10 @@ class Laurent {
     const auto step = [&v](const v16si& other) __attribute__((always_inline)) {
       v = kMax ? (v > other ? v : other) : (v < other ? v : other);
     };
-    step(__builtin_shuffle(v, v16si{8, 9, 10, 11, 12, 13, 14, 15, 0, 1, 2, 3, 4, 5, 6, 7}));
-    step(__builtin_shuffle(v, v16si{4, 5, 6, 7, 0, 1, 2, 3, 12, 13, 14, 15, 8, 9, 10, 11}));
-    step(__builtin_shuffle(v, v16si{2, 3, 0, 1, 6, 7, 4, 5, 10, 11, 8, 9, 14, 15, 12, 13}));
-    step(__builtin_shuffle(v, v16si{1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14}));
+    step(__builtin_shufflevector(v, v, 8, 9, 10, 11, 12, 13, 14, 15, 0, 1, 2, 3, 4, 5, 6, 7));
+    step(__builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3, 12, 13, 14, 15, 8, 9, 10, 11));
+    step(__builtin_shufflevector(v, v, 2, 3, 0, 1, 6, 7, 4, 5, 10, 11, 8, 9, 14, 15, 12, 13));
+    step(__builtin_shufflevector(v, v, 1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14));
     return v[0];
   }
 

@@ -119,8 +119,8 @@ class Multivector {
   /// supported; see instruction_set_supported): generic is the scalar dense table; avx2_fma
   /// covers even operands only (poses) and takes the scalar path for the rest; avx512 covers both.
   /// Other coefficient types ignore it.
-  static Multivector product(const Multivector& a, const Multivector& b,
-                             [[maybe_unused]] InstructionSet kernel) {
+  G4MOTION_DETAIL_INLINE_DISPATCH static Multivector product(const Multivector& a, const Multivector& b,
+                                                             [[maybe_unused]] InstructionSet kernel) {
 #if G4MOTION_HAVE_VECTOR_EXTENSIONS
     if constexpr (std::is_same_v<T, double>) {
       if (kernel == InstructionSet::avx512) return product_avx512(a, b);

@@ -179,7 +179,7 @@ class Pose {
 
   // ---- algebra ------------------------------------------------------------------------------
   /// Geometric product, reduced as ε → 0 (file comment). S_A * S_B: S_A acts first.
-  friend Pose operator*(const Pose& a, const Pose& b) {
+  G4MOTION_DETAIL_INLINE_DISPATCH friend Pose operator*(const Pose& a, const Pose& b) {
     if constexpr (std::is_same_v<T, double>) {
       return product_with(best_instruction_set(), a, b);
     } else {
@@ -188,7 +188,7 @@ class Pose {
   }
   /// The product of doubles by one particular kernel (which must be supported; see
   /// instruction_set_supported). operator* uses the fastest one.
-  static Pose product_with(InstructionSet kernel, const Pose& a, const Pose& b)
+  G4MOTION_DETAIL_INLINE_DISPATCH static Pose product_with(InstructionSet kernel, const Pose& a, const Pose& b)
     requires std::is_same_v<T, double>
   {
     Pose out{Uninitialized{}};  // one named result in every branch, so that it is elided

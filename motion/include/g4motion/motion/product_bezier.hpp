@@ -183,7 +183,7 @@ class ProductBezierMotion {
 
   /// The tableau as a callable generic in its scalar (for the nested-dual helpers).
   auto tableau_of() const {
-    return [this](const auto& u) { return tableau<std::remove_cvref_t<decltype(u)>>(u); };
+    return [this](const auto& u) { return this->template tableau<std::remove_cvref_t<decltype(u)>>(u); };
   }
 
   std::vector<Pose<T>> poses_;

@@ -105,7 +105,7 @@ class SlerpMotion {
 
   // The tableau as a callable generic in its scalar (tableau_derivatives.hpp).
   auto tableau_of() const {
-    return [this](const auto& u) { return tableau<std::remove_cvref_t<decltype(u)>>(u); };
+    return [this](const auto& u) { return this->template tableau<std::remove_cvref_t<decltype(u)>>(u); };
   }
 
   std::vector<Pose<T>> poses_;

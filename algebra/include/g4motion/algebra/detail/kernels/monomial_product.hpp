@@ -165,7 +165,7 @@ __attribute__((target("avx512f"), always_inline)) inline bool lane_series_avx512
 /// out = a b with AVX-512F. Returns false, with `out` unspecified, when the result's powers do not
 /// fit (monomial_product_rows) or a blade of the result has more than two terms; the caller then
 /// takes the scalar path.
-__attribute__((target("avx512f"))) inline bool monomial_product_avx512(const MonomialOperand& a,
+G4MOTION_DETAIL_INLINE_DISPATCH __attribute__((target("avx512f"))) inline bool monomial_product_avx512(const MonomialOperand& a,
                                                                       const MonomialOperand& b,
                                                                       MonomialProduct& out) {
   if (a.present == 0 || b.present == 0) {
@@ -311,8 +311,8 @@ __attribute__((target("avx2,fma"), always_inline)) inline void even_row_avx2(con
   const double av = a.coef[E];
   const double base = a.power[E] + 1.0;
   for (int h = 0; h < 2; ++h) {
-    const v4d_even bj = __builtin_shuffle(b[h ^ swap], v4i_even{0 ^ x, 1 ^ x, 2 ^ x, 3 ^ x});
-    const v4d_even pj = __builtin_shuffle(bp[h ^ swap], v4i_even{0 ^ x, 1 ^ x, 2 ^ x, 3 ^ x});
+    const v4d_even bj = __builtin_shufflevector(b[h ^ swap], b[h ^ swap], 0 ^ x, 1 ^ x, 2 ^ x, 3 ^ x);
+    const v4d_even pj = __builtin_shufflevector(bp[h ^ swap], bp[h ^ swap], 0 ^ x, 1 ^ x, 2 ^ x, 3 ^ x);
     const double* sg = kEvenXorSign.data() + 8 * E + 4 * h;
     const v4d_even sign = {sg[0], sg[1], sg[2], sg[3]};
     const v4d_even shift = !e0 ? v4d_even{0, 0, 0, 0} : h == 0 ? v4d_even{-1, 0, 0, -1} : v4d_even{0, -1, -1, 0};
@@ -364,7 +364,7 @@ __attribute__((target("avx2,fma"), always_inline)) inline void even_lanes_avx2(c
 /// takes the scalar path. Sums in ascending left lane,
 /// as the other paths (an absent term adds +0, which changes at most the sign of a zero, and zeros
 /// are not reported in `nonzero`).
-__attribute__((target("avx2,fma"))) inline bool monomial_product_avx2(const MonomialOperand& a,
+G4MOTION_DETAIL_INLINE_DISPATCH __attribute__((target("avx2,fma"))) inline bool monomial_product_avx2(const MonomialOperand& a,
                                                                     const MonomialOperand& b,
                                                                     MonomialProduct& out) {
   if (((a.present | b.present) & ~kEvenBladeSet) != 0) return false;

@@ -17,15 +17,14 @@ namespace g4motion::detail::kernels {
 //   q⊗r = q.w[r.w r.x r.y r.z] + q.x[−r.x r.w −r.z r.y] + q.y[−r.y r.z r.w −r.x]
 //       + q.z[−r.z −r.y r.x r.w].
 typedef double v4d __attribute__((vector_size(32)));
-typedef long long v4i __attribute__((vector_size(32)));
 /// The right-hand factor r with its three signed lane permutations, prepared once and reused.
 struct QuatOperand {
   v4d r, px, py, pz;
   __attribute__((target("avx2,fma"), always_inline)) explicit QuatOperand(const v4d& q)
       : r(q),
-        px(__builtin_shuffle(q, v4i{1, 0, 3, 2}) * v4d{-1, 1, -1, 1}),
-        py(__builtin_shuffle(q, v4i{2, 3, 0, 1}) * v4d{-1, 1, 1, -1}),
-        pz(__builtin_shuffle(q, v4i{3, 2, 1, 0}) * v4d{-1, -1, 1, 1}) {}
+        px(__builtin_shufflevector(q, q, 1, 0, 3, 2) * v4d{-1, 1, -1, 1}),
+        py(__builtin_shufflevector(q, q, 2, 3, 0, 1) * v4d{-1, 1, 1, -1}),
+        pz(__builtin_shufflevector(q, q, 3, 2, 1, 0) * v4d{-1, -1, 1, 1}) {}
 };
 // (Vectors are passed by reference only: by value they would change the ABI without AVX.)
 __attribute__((target("avx2,fma"), always_inline)) inline v4d quat_mul(const v4d& q, const QuatOperand& r) {
@@ -43,14 +42,14 @@ __attribute__((target("avx2,fma"), noinline)) inline void pose_product_avx2(cons
   __builtin_memcpy(&bl, b, sizeof bl);
   __builtin_memcpy(&bh, b + 4, sizeof bh);
   const v4d sign{1, -1, 1, -1};
-  const v4d qa = __builtin_shuffle(al, ah, v4i{0, 6, 5, 4}) * sign;
-  const v4d qd = __builtin_shuffle(al, ah, v4i{7, 1, 2, 3});
-  const QuatOperand ba(__builtin_shuffle(bl, bh, v4i{0, 6, 5, 4}) * sign);
-  const QuatOperand bd(__builtin_shuffle(bl, bh, v4i{7, 1, 2, 3}));
+  const v4d qa = __builtin_shufflevector(al, ah, 0, 6, 5, 4) * sign;
+  const v4d qd = __builtin_shufflevector(al, ah, 7, 1, 2, 3);
+  const QuatOperand ba(__builtin_shufflevector(bl, bh, 0, 6, 5, 4) * sign);
+  const QuatOperand bd(__builtin_shufflevector(bl, bh, 7, 1, 2, 3));
   const v4d real = quat_mul(qa, ba);
   const v4d dual = quat_mul(qa, bd) + quat_mul(qd, ba);
-  const v4d lo = __builtin_shuffle(real, dual, v4i{0, 5, 6, 7});
-  const v4d hi = __builtin_shuffle(real, dual, v4i{3, 2, 1, 4}) * v4d{-1, 1, -1, 1};
+  const v4d lo = __builtin_shufflevector(real, dual, 0, 5, 6, 7);
+  const v4d hi = __builtin_shufflevector(real, dual, 3, 2, 1, 4) * v4d{-1, 1, -1, 1};
   __builtin_memcpy(out, &lo, sizeof lo);
   __builtin_memcpy(out + 4, &hi, sizeof hi);
 }

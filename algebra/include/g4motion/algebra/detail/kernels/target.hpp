@@ -8,3 +8,4 @@
 #if G4MOTION_HAVE_VECTOR_EXTENSIONS
 #include <immintrin.h>
 #endif
+
