@@ -2,7 +2,8 @@
 # Installs the Debian packages g4motion needs, only those that are missing. Idempotent.
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev libceres-dev libboost-dev libgtest-dev
-          libbenchmark-dev nlohmann-json3-dev libcli11-dev libfmt-dev python3-matplotlib)
+          libbenchmark-dev nlohmann-json3-dev libcli11-dev libfmt-dev python3-matplotlib
+          pybind11-dev python3-dev python3-numpy python3-pytest clang-14 libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

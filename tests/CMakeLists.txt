@@ -33,3 +33,39 @@ foreach(layer algebra motion fitting io experiments cli)
     add_dependencies(test_${layer} g4motion)
   endif()
 endforeach()
+
+# The consumer tests (tests/consumer/, label "consumer"): a small project that uses g4motion the way
+# a user's would, once through the installed package (find_package, after `cmake --install` of this
+# build into a scratch prefix) and once through add_subdirectory of the source tree; each checks its
+# compile line (C++20 from the targets, none of the project's -Werror/-Wpedantic/sanitizer options)
+# and its output. Release builds only, not with G4MOTION_SANITIZE (CI time); same generator,
+# compiler and launcher as this build. PROCESSORS 2: each builds with -j2, so under `ctest -j2` it
+# runs alone; the add_subdirectory one compiles algebra and fitting again (cold: ~2 min of CPU).
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT G4MOTION_SANITIZE AND G4MOTION_INSTALL)
+  # With the Python module, the find_package run also imports it from the installed prefix.
+  set(_python_args "")
+  if(TARGET g4motion_python)
+    set(_python_args -DPYTHON_EXECUTABLE=${Python3_EXECUTABLE} -DPYTHON_INSTALL_DIR=${G4MOTION_PYTHON_INSTALL_DIR})
+  endif()
+  foreach(mode find_package add_subdirectory)
+    add_test(NAME consumer_${mode}
+      COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DG4MOTION_BINARY_DIR=${PROJECT_BINARY_DIR}
+              -DG4MOTION_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${mode}
+              -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+              -DCXX_COMPILER=${CMAKE_CXX_COMPILER} "-DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" ${_python_args}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+    set_tests_properties(consumer_${mode} PROPERTIES LABELS consumer TIMEOUT 900 PROCESSORS 2)
+  endforeach()
+  # The installed package used from clang-14 (the vector kernels compiled by clang too), when the
+  # build itself is not clang's.
+  find_program(G4MOTION_CLANG14 clang++-14)
+  if(G4MOTION_CLANG14 AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_test(NAME consumer_find_package_clang
+      COMMAND ${CMAKE_COMMAND} -DMODE=find_package -DG4MOTION_BINARY_DIR=${PROJECT_BINARY_DIR}
+              -DG4MOTION_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_clang
+              -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+              -DCXX_COMPILER=${G4MOTION_CLANG14} "-DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+    set_tests_properties(consumer_find_package_clang PROPERTIES LABELS consumer TIMEOUT 900 PROCESSORS 2)
+  endif()
+endif()

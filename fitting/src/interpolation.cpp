@@ -70,6 +70,10 @@ Pose<double> quartic_mid_control_pose(const Pose<double>& s0, const Pose<double>
   return (16.0 * pm - (s0 + 4.0 * s1 + 4.0 * s3 + s4)) / 6.0;
 }
 
+// bernstein() out of line: inlined into bezier_layout's loops, GCC 12 with -fPIC reports a
+// spurious "iteration 31 invokes undefined behavior" (-Waggressive-loop-optimizations) in it.
+[[gnu::noinline]] double bernstein_value(int n, int i, double u) { return bernstein(n, i, u); }
+
 BezierLayout bezier_layout(std::span<const PoseConstraint> c, int n,
                            const Vector3<double>& reference_point) {
   using K = ConstraintError::Kind;
@@ -80,6 +84,9 @@ BezierLayout bezier_layout(std::span<const PoseConstraint> c, int n,
                               std::to_string(counted + 1) + " control poses (degree " +
                               std::to_string(counted) + ") are needed",
                           {}, counted);
+  if (n > kMaxDegree)
+    throw std::invalid_argument("degree " + std::to_string(n) + " exceeds the largest degree " +
+                                std::to_string(kMaxDegree));
   BezierLayout L;
   L.degree = n;
   L.t0 = c.front().t;
@@ -98,13 +105,13 @@ BezierLayout bezier_layout(std::span<const PoseConstraint> c, int n,
   for (std::size_t k = 1; k + 1 < c.size(); ++k) {
     const double u = (c[k].t - L.t0) / length;
     std::vector<double> row(static_cast<std::size_t>(n + 1));
-    for (int i = 0; i <= n; ++i) row[static_cast<std::size_t>(i)] = bernstein(n, i, u);
+    for (int i = 0; i <= n; ++i) row[static_cast<std::size_t>(i)] = bernstein_value(n, i, u);
     rows.push_back(row);
     L.rhs.push_back(c[k].pose);
     if (c[k].twist) {
       for (int i = 0; i <= n; ++i)
         row[static_cast<std::size_t>(i)] =
-            n * (bernstein(n - 1, i - 1, u) - bernstein(n - 1, i, u)) / length;
+            n * (bernstein_value(n - 1, i - 1, u) - bernstein_value(n - 1, i, u)) / length;
       rows.push_back(row);
       L.rhs.push_back(c[k].pose * world_twist(c[k].pose, reference_point, c[k].twist->velocity,
                                              c[k].twist->angular_velocity));
