@@ -9,6 +9,12 @@ if(G4MOTION_BUILD_CLI)
     add_library(g4motion_experiments STATIC ${_experiments_srcs})
     target_include_directories(g4motion_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
     target_link_libraries(g4motion_experiments PUBLIC g4motion::io PRIVATE fmt::fmt)
+    # Where the figures scripts are found from any working directory (find_script): installed
+    # beside the executable (share/g4motion/scripts) or in the source tree it was built from.
+    target_compile_definitions(g4motion_experiments PRIVATE
+      "G4MOTION_BUILT_FROM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
+      "G4MOTION_INSTALLED_SCRIPTS_DIR=\"${CMAKE_INSTALL_DATADIR}/g4motion/scripts\""
+      "G4MOTION_INSTALLED_BIN_DIR=\"${CMAKE_INSTALL_BINDIR}\"")
     add_library(g4motion::experiments ALIAS g4motion_experiments)
   endif()
 
@@ -26,6 +32,8 @@ if(G4MOTION_BUILD_CLI)
   target_link_libraries(g4motion PRIVATE g4motion_cli)
   if(G4MOTION_INSTALL)
     install(TARGETS g4motion RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    install(FILES ${PROJECT_SOURCE_DIR}/scripts/figures.py ${PROJECT_SOURCE_DIR}/scripts/compare_figures.py
+            DESTINATION ${CMAKE_INSTALL_DATADIR}/g4motion/scripts)
   endif()
 endif()
 

@@ -62,8 +62,8 @@ constexpr const char* kCompareUsage =
     "             profiles.json (spec runs: sampled paths and speeds), figures/ with --figures\n"
     "  --figures  also run /usr/bin/python3 scripts/compare_figures.py (matplotlib): paths,\n"
     "             body frames and speed profiles per spec, the distribution of energy ratios\n"
-    "  --script   the figures script (default $G4MOTION_SOURCE_DIR or . + "
-    "/scripts/compare_figures.py)\n"
+    "  --script   the figures script (default scripts/compare_figures.py of $G4MOTION_SOURCE_DIR,\n"
+    "             of the installation (share/g4motion) or of the source tree g4motion was built from)\n"
     "  --threads  worker threads (default: the number of cores)\n"
     "exit status: 0 ok, 1 I/O error, 2 invalid input, 3 a problem no method could solve\n";
 

@@ -32,7 +32,8 @@ constexpr const char* kReproduceUsage =
     "  --out       default papers/mullineux2018\n"
     "  --figures   also run /usr/bin/python3 scripts/figures.py (matplotlib) for "
     "DIR/figures/*.png\n"
-    "  --script    the figures script (default $G4MOTION_SOURCE_DIR or . + /scripts/figures.py)\n"
+    "  --script    the figures script (default scripts/figures.py of $G4MOTION_SOURCE_DIR, of the\n"
+    "              installation (share/g4motion) or of the source tree g4motion was built from)\n"
     "exit status: 0 ok, 1 I/O error (or Python/matplotlib missing), 2 invalid input\n";
 
 }  // namespace

@@ -386,10 +386,7 @@ CompareRun merge_run_directories(const std::vector<std::string>& dirs) {
   return run;
 }
 
-std::string default_compare_figures_script() {
-  const char* src = std::getenv("G4MOTION_SOURCE_DIR");
-  return (fs::path(src && *src ? src : ".") / "scripts" / "compare_figures.py").string();
-}
+std::string default_compare_figures_script() { return find_script("compare_figures.py"); }
 
 WrittenComparison write_comparison(const CompareRun& run, const std::string& dir,
                                    const std::optional<std::string>& figures_script) {

@@ -282,7 +282,10 @@ std::string reproduction_report(const Json& results, const ReportData& data,
     if (e["source"].is_string()) r << e["source"].get<std::string>() << ". ";
     r << "Degree " << e["degree"].get<int>() << ", reference point " << vg(e["reference_point"])
       << ".\n\n";
-    r << "### Inputs\n\n| t | r | axis (as given) | γ (rad) | v | Ω |\n|---|---|---|---|---|---|\n";
+    const bool degrees = e.contains("angle_unit") && e["angle_unit"] == "deg";
+    constexpr double kPi = 3.14159265358979323846;
+    r << "### Inputs\n\n| t | r | axis (as given) | γ (" << (degrees ? "deg" : "rad")
+      << ") | v | Ω |\n|---|---|---|---|---|---|\n";
     for (const Json& p : e["inputs"]) {
       r << "| " << fmt::format("{:g}", p["t"].get<double>()) << " | " << vg(p["position"]) << " | "
         << (p.contains("axis") ? vg(p["axis"]) : std::string("–")) << " | "
@@ -295,8 +298,8 @@ std::string reproduction_report(const Json& results, const ReportData& data,
     r << "\n### Control poses\n\n";
     const bool printed = !e["printed_control_poses"].is_null();
     if (!printed)
-      r << "The paper does not print this example's control poses (the sentence announcing them is "
-           "followed by nothing); ours are:\n\n";
+      r << "The examples document gives no printed control poses for this example; the computed "
+           "ones are:\n\n";
     r << "| pose | | 1 | εe01 | εe02 | εe03 | e12 | e13 | e23 | εω "
          "|\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < e["control_poses"].size(); ++i) {
@@ -324,17 +327,23 @@ std::string reproduction_report(const Json& results, const ReportData& data,
       << "|---|---|---|---|---|---|---|---|\n";
     for (const char* end : {"t0", "t1"}) {
       for (const char* q : {"r", "a", "gamma", "v", "Omega"}) {
-        auto cell = [&](const Json& x) { return x.is_array() ? v5(x) : f5(x); };
+        const bool gamma = std::string(q) == "gamma";
+        // γ of results.json is in radians; shown in the example's unit (a printed table's γ is in
+        // that unit already).
+        auto cell = [&](const Json& x) {
+          return x.is_array() ? v5(x) : f5(gamma && degrees ? x.get<double>() * 180 / kPi : x.get<double>());
+        };
+        auto printed_cell = [&](const Json& x) { return x.is_array() ? v5(x) : f5(x.get<double>()); };
         const bool rate = std::string(q) == "v" || std::string(q) == "Omega";
         r << "| " << end << " | "
-          << (std::string(q) == "gamma"   ? "γ"
+          << (gamma ? (degrees ? "γ (deg)" : "γ")
               : std::string(q) == "Omega" ? "Ω"
                                           : q)
           << " | " << cell(e["constraints"][end][q]) << " | " << cell(e["derived"]["exact"][end][q])
           << " | " << (rate ? cell(e["derived"]["forward_backward"][end][q]) : "=") << " | "
           << (rate ? cell(e["derived"]["three_point"][end][q]) : "=") << " | "
           << (rate ? cell(e["derived"]["central"][end][q]) : "=") << " | "
-          << (e["printed_table"].is_null() ? std::string("–") : cell(e["printed_table"][end][q]))
+          << (e["printed_table"].is_null() ? std::string("–") : printed_cell(e["printed_table"][end][q]))
           << " |\n";
       }
     }
@@ -411,11 +420,16 @@ std::string reproduction_report(const Json& results, const ReportData& data,
                   "same numbers to the precision quoted there). "
                 : "**Our measurements do not all agree** with these (difference above 10% for at "
                   "least one entry; see the table). ");
-  r << "The exact derivatives meet the constraints to rounding error, and the printed tables agree "
-       "with the exact values to "
-    << g3(worst_table) << (worst_table <= 5e-6 + 1e-12 ? " (within their 5-decimal rounding)" : "")
-    << ", far closer than any h = 0.001 difference: the tables cannot be the output of the stated "
-       "finite-difference procedure as described (or were rounded to the constraint values).\n\n";
+  bool any_table = false;
+  for (auto it = ex.begin(); it != ex.end(); ++it)
+    any_table = any_table || !it.value()["worst_exact_vs_printed_table"].is_null();
+  r << "The exact derivatives meet the constraints to rounding error";
+  if (any_table)
+    r << ", and the printed tables agree with the exact values to " << g3(worst_table)
+      << (worst_table <= 5e-6 + 1e-12 ? " (within their 5-decimal rounding)" : "")
+      << ", far closer than any h = 0.001 difference: the tables cannot be the output of the stated "
+         "finite-difference procedure as described (or were rounded to the constraint values)";
+  r << ".\n\n";
   for (std::size_t i = 0; i < data.notes.size(); ++i)
     r << i + 2 << ". "
       << substitute_placeholders(data.notes[i], results, "/report_notes/" + std::to_string(i))

@@ -299,6 +299,10 @@ Json reproduce_example(const Json& e, const std::string& ptr) {
   read_errata_fd_deviations(e, ptr);  // validated here; the report uses them
 
   Json out;
+  // The unit the example gives its angles in (the spec's angle_unit): the report shows γ in it.
+  const bool degrees = spec_json.contains("angle_unit") && spec_json["angle_unit"] == "deg";
+  constexpr double kPi = 3.14159265358979323846;
+  out["angle_unit"] = degrees ? "deg" : "rad";
   out["source"] = e.contains("source") ? e["source"] : Json();
   out["degree"] = file.degree;
   out["domain"] = {t0, t1};
@@ -407,7 +411,7 @@ Json reproduce_example(const Json& e, const std::string& ptr) {
       const Json& pt = printed_table[i == 0 ? "t0" : "t1"];
       worst = std::max(
           {worst, max_abs(json_v3(pt["r"]) - exact[i].r), max_abs(json_v3(pt["a"]) - exact[i].a),
-           std::abs(pt["gamma"].get<double>() - exact[i].gamma),
+           std::abs(pt["gamma"].get<double>() * (degrees ? kPi / 180 : 1.0) - exact[i].gamma),
            max_abs(json_v3(pt["v"]) - exact[i].v), max_abs(json_v3(pt["Omega"]) - exact[i].omega)});
     }
     out["worst_exact_vs_printed_table"] = worst;

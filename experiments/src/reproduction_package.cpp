@@ -14,10 +14,29 @@ namespace g4motion::experiments {
 
 namespace fs = std::filesystem;
 
-std::string default_figures_script() {
-  const char* src = std::getenv("G4MOTION_SOURCE_DIR");
-  return (fs::path(src && *src ? src : ".") / "scripts" / "figures.py").string();
+std::string find_script(const std::string& name) {
+  if (const char* src = std::getenv("G4MOTION_SOURCE_DIR"); src && *src)
+    return (fs::path(src) / "scripts" / name).string();
+  std::vector<fs::path> candidates;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    // <prefix>/bin/g4motion → <prefix>/share/g4motion/scripts/NAME.
+    fs::path prefix = exe.parent_path();
+    for (const auto& part : fs::path(G4MOTION_INSTALLED_BIN_DIR)) {
+      (void)part;
+      prefix = prefix.parent_path();
+    }
+    candidates.push_back(prefix / G4MOTION_INSTALLED_SCRIPTS_DIR / name);
+  }
+  candidates.push_back(fs::path(G4MOTION_BUILT_FROM_SOURCE_DIR) / "scripts" / name);
+  candidates.push_back(fs::path("scripts") / name);
+  for (const fs::path& c : candidates)
+    if (fs::is_regular_file(c, ec)) return c.string();
+  return candidates.back().string();  // missing everywhere: the error names ./scripts/NAME
 }
+
+std::string default_figures_script() { return find_script("figures.py"); }
 
 void check_figures_prerequisites(const std::string& script) {
   if (!fs::exists("/usr/bin/python3"))

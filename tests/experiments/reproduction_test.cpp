@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -182,6 +183,59 @@ TEST(Reproduction, EveryComparisonMethodRunsAndTheOptimumHasTheLeastEnergy) {
   EXPECT_NEAR(inertia[0][0].get<double>(), 13.0 / 12.0, 1e-15);
   EXPECT_NEAR(inertia[2][2].get<double>(), 5.0 / 12.0, 1e-15);
   EXPECT_NE(reproduction().report.find("### Every comparison method"), std::string::npos);
+}
+
+TEST(Reproduction, TheFiguresScriptsAreFoundFromAnyWorkingDirectory) {
+  // Without G4MOTION_SOURCE_DIR and from a directory that has no scripts/, the scripts are found
+  // (here: in the source tree the library was built from).
+  const char* saved = std::getenv("G4MOTION_SOURCE_DIR");
+  const std::string saved_value = saved ? saved : "";
+  ::unsetenv("G4MOTION_SOURCE_DIR");
+  const std::filesystem::path cwd = std::filesystem::current_path();
+  const std::filesystem::path elsewhere = std::filesystem::temp_directory_path();
+  std::filesystem::current_path(elsewhere);
+  const std::string figures = default_figures_script();
+  const std::string compare_figures = default_compare_figures_script();
+  std::filesystem::current_path(cwd);
+  if (saved) ::setenv("G4MOTION_SOURCE_DIR", saved_value.c_str(), 1);
+  EXPECT_TRUE(std::filesystem::is_regular_file(figures)) << figures;
+  EXPECT_TRUE(std::filesystem::is_regular_file(compare_figures)) << compare_figures;
+  EXPECT_EQ(std::filesystem::path(figures).filename(), "figures.py");
+  EXPECT_EQ(std::filesystem::path(compare_figures).filename(), "compare_figures.py");
+  // The variable, when set, decides (even if it names a tree without the script).
+  ::setenv("G4MOTION_SOURCE_DIR", "/nonexistent", 1);
+  EXPECT_EQ(find_script("figures.py"), "/nonexistent/scripts/figures.py");
+  if (saved) {
+    ::setenv("G4MOTION_SOURCE_DIR", saved_value.c_str(), 1);
+  } else {
+    ::unsetenv("G4MOTION_SOURCE_DIR");
+  }
+}
+
+TEST(Reproduction, AUsersExampleGetsNoClaimAboutThePaperAndItsOwnAngleUnit) {
+  // Example 1 as a user would write it: angles in degrees, nothing printed to compare with, no
+  // notes. The motion is the same; the report shows γ in degrees and says nothing that holds only
+  // for the paper's examples.
+  const Json& ex1 = examples_doc()["examples"]["example1"];
+  Json mine = example_solve_spec(ex1);
+  mine["angle_unit"] = "deg";
+  constexpr double kPi = 3.14159265358979323846;
+  for (Json& p : mine["poses"]) p["angle"] = p["angle"].get<double>() * 180 / kPi;
+  const Json doc = {{"examples", {{"mine", mine}}}};
+  const ReproductionResult r = reproduce_examples(doc, "mine.json");
+  const Json& e = r.results["examples"]["mine"];
+  EXPECT_EQ(e["angle_unit"], "deg");
+  EXPECT_TRUE(e["worst_control_pose_difference"].is_null());
+  const Json& ours = reproduction().results["examples"]["example1"]["control_poses"];
+  for (std::size_t i = 0; i < ours.size(); ++i)
+    for (std::size_t k = 0; k < 8; ++k)
+      EXPECT_NEAR(e["control_poses"][i][k].get<double>(), ours[i][k].get<double>(), 1e-12);
+  // γ1 = π√14/6 rad = 30√14 degrees = 112.24972°.
+  EXPECT_NE(r.report.find("| t1 | γ (deg) | 112.24972 | 112.24972 |"), std::string::npos) << r.report;
+  EXPECT_NE(r.report.find("| γ (deg) | v | Ω |"), std::string::npos);
+  EXPECT_EQ(r.report.find("The paper does not print"), std::string::npos);
+  EXPECT_EQ(r.report.find("printed tables agree"), std::string::npos);
+  EXPECT_NE(r.report.find("gives no printed control poses"), std::string::npos);
 }
 
 TEST(Reproduction, TheReadySpecsAreTheExamplesSolveSpecs) {

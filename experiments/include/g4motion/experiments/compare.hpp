@@ -351,7 +351,7 @@ CompareRun make_run(RunInfo info, std::vector<ProblemResult> problems);
 /// then in the methods' order. io::IoError if unreadable, io::InputError if inconsistent.
 CompareRun merge_run_directories(const std::vector<std::string>& dirs);
 
-/// $G4MOTION_SOURCE_DIR (or ".") + "/scripts/compare_figures.py".
+/// find_script("compare_figures.py") (reproduction.hpp: from any working directory).
 std::string default_compare_figures_script();
 
 struct WrittenComparison {

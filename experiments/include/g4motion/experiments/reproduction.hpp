@@ -15,7 +15,8 @@
 //   "source"                 where the example comes from (echoed into results.json);
 //   "printed_control_poses"  the control poses the paper prints (arrays of 8 numbers), or null;
 //   "printed_table"          the paper's derived properties {"t0": {r, a, gamma, v, Omega}, "t1"}
-//                            or null;
+//                            or null (gamma in the example's angle_unit, like its poses' angles;
+//                            results.json keeps radians and records "angle_unit");
 //   "variants"               extra solves compared with the printed control poses:
 //                            [{"name": N, "pose": k, FIELD: VALUE, ...}] — the spec with pose k's
 //                            FIELDs (position, axis, angle, velocity, angular_velocity) replaced;
@@ -67,7 +68,14 @@ std::string results_text(const io::Json& results);
 
 // ---- the package on disk --------------------------------------------------------------------
 
-/// $G4MOTION_SOURCE_DIR (or ".") + "/scripts/figures.py".
+/// The path of scripts/NAME (a figures script) from any working directory:
+/// $G4MOTION_SOURCE_DIR/scripts/NAME when that variable is set; otherwise the first that exists of
+/// the installed copy beside the executable (<prefix>/share/g4motion/scripts/NAME for
+/// <prefix>/bin/g4motion), the source tree the library was built from, and ./scripts/NAME (which is
+/// also what is returned when none exists, so that the error names it).
+std::string find_script(const std::string& name);
+
+/// find_script("figures.py").
 std::string default_figures_script();
 
 /// io::IoError ("...; nothing written") unless /usr/bin/python3 with matplotlib and `script` exist.
