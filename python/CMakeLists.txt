@@ -44,12 +44,27 @@ message(STATUS "g4motion Python module: pybind11 ${pybind11_VERSION}, ${Python3_
 
 # The extension, put straight into the package directory of the build tree.
 set(G4MOTION_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/g4motion)
+# No link-time optimization (pybind11 adds -flto when CMAKE_INTERPROCEDURAL_OPTIMIZATION is
+# undefined): the work is in the layers, which are not LTO objects, and a serial LTO link costs the
+# test command (CI) a minute.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(g4motion_python MODULE src/module.cpp)
 set_target_properties(g4motion_python PROPERTIES
   OUTPUT_NAME _g4motion
   LIBRARY_OUTPUT_DIRECTORY ${G4MOTION_PYTHON_PACKAGE_DIR})
 target_link_libraries(g4motion_python PRIVATE g4motion::io g4motion::fitting g4motion::motion
                                               g4motion::algebra g4motion::options)
+# The comparison methods of `g4motion compare` (issue 8) come from g4motion::experiments, which is
+# built with the command line (G4MOTION_BUILD_CLI); without it the module has no methods(),
+# method_motion() or compare() (g4motion.has_compare is False).
+if(TARGET g4motion::experiments)
+  target_link_libraries(g4motion_python PRIVATE g4motion::experiments)
+  target_compile_definitions(g4motion_python PRIVATE G4MOTION_PYTHON_HAS_EXPERIMENTS)
+  message(STATUS "g4motion Python module: with the comparison methods (g4motion::experiments)")
+else()
+  message(STATUS "g4motion Python module: without the comparison methods (g4motion::experiments "
+                 "is built only with G4MOTION_BUILD_CLI)")
+endif()
 # pybind11 and Python headers as system headers: their warnings are not ours (-Werror).
 get_target_property(_pybind11_includes pybind11::headers INTERFACE_INCLUDE_DIRECTORIES)
 if(_pybind11_includes)

@@ -37,6 +37,10 @@ MotionSample sample_motion(const AnyMotion& motion, double t, const Vector3<doub
     throw Error(ExitStatus::invalid_input,
                 "the motion cannot be evaluated at t = " + fmt_t(t) + ": " + e.what());
   }
+  return sample_from_kinematics(k, t);
+}
+
+MotionSample sample_from_kinematics(const Kinematics<double>& k, double t) {
   if (k.degenerate)
     throw Error(ExitStatus::invalid_input,
                 "the weight S~S of the motion is (close to) zero at t = " + fmt_t(t) + " (relative weight " +

@@ -15,6 +15,10 @@ e23, εω. A point x maps to S̄xS; in a product ``A * B``, A acts first.
   structure); :func:`load_motion` -- a motion from a motion-file dict or text.
 * :func:`end_control_pose`, :func:`end_control_pose_family` -- Theorem 5.1.
 * :func:`calc` -- the exact G4 expression language of ``g4motion calc``.
+* :func:`methods`, :func:`default_methods`, :func:`method_motion` (a :class:`ComparedMotion`),
+  :func:`compare` -- the comparison methods and metrics of ``g4motion compare`` (issue 8), when
+  the extension was built with the experiments library (``has_compare``; it is built with the
+  command line, ``G4MOTION_BUILD_CLI``).
 
 Errors: :class:`InputError` (a ``ValueError`` whose message is the command line's
 "<JSON pointer>: <message>"), :class:`UnmetConstraintError` (an ``InputError``),
@@ -34,10 +38,20 @@ from ._g4motion import (  # noqa: F401  (re-exports)
     calc,
     end_control_pose,
     end_control_pose_family,
+    has_compare,
     kMaxDegree,
     load_motion,
     solve,
 )
+
+if has_compare:
+    from ._g4motion import (  # noqa: F401  (re-exports)
+        ComparedMotion,
+        compare,
+        default_methods,
+        method_motion,
+        methods,
+    )
 
 __all__ = [
     "BezierMotion",
@@ -51,7 +65,10 @@ __all__ = [
     "calc",
     "end_control_pose",
     "end_control_pose_family",
+    "has_compare",
     "kMaxDegree",
     "load_motion",
     "solve",
 ]
+if has_compare:
+    __all__ += ["ComparedMotion", "compare", "default_methods", "method_motion", "methods"]

@@ -12,6 +12,10 @@
 //                             errors carry the same JSON pointers as the command line
 //   end_control_pose, end_control_pose_family   Theorem 5.1 (fitting/end_construction.hpp)
 //   calc(expr, exact)         the calc language (io/calc.hpp)
+//   methods, default_methods, method_motion (ComparedMotion), compare
+//                             the comparison of `g4motion compare` (issue 8,
+//                             experiments/compare.hpp), only when built with g4motion::experiments
+//                             (G4MOTION_PYTHON_HAS_EXPERIMENTS; the attribute has_compare says so)
 //
 // Errors: io::InputError → InputError (a ValueError; .pointer, .message), io::UnmetConstraintError
 // → UnmetConstraintError (an InputError), fitting::InfeasibleEndError and infeasible ends of
@@ -51,6 +55,11 @@
 #include "g4motion/motion/bezier.hpp"
 #include "g4motion/motion/bspline.hpp"
 #include "g4motion/motion/slerp.hpp"
+
+#ifdef G4MOTION_PYTHON_HAS_EXPERIMENTS
+#include "g4motion/experiments/compare.hpp"
+#include "g4motion/motion/kinematics.hpp"
+#endif
 
 namespace py = pybind11;
 
@@ -288,23 +297,26 @@ io::MotionFile motion_file(const Bound<M>& b) {
   return io::make_motion_file(b.motion, b.reference_point);
 }
 
-/// sample(): every quantity `g4motion sample` reports, as arrays of N rows, computed without the
-/// GIL. An unevaluable or degenerate parameter raises ValueError naming t (io::sample_motion).
-template <class M>
-py::dict sample(const Bound<M>& b, const py::object& ts_in, const std::optional<long long>& n,
-                const py::object& point_in) {
-  const Vec3 point = point_in.is_none() ? b.reference_point : vec3(point_in, "point");
-  std::vector<double> ts;
+/// The parameters of a sample() call: ts (a 1-D array) or n equally spaced ones over [t0, t1].
+std::vector<double> sample_parameters(double t0, double t1, const py::object& ts_in,
+                                      const std::optional<long long>& n) {
   if (n) {
     if (!ts_in.is_none()) throw py::value_error("sample: give either ts or n, not both");
     if (*n < 1) throw py::value_error("sample: n must be at least 1");
-    ts = io::uniform_parameters(b.motion.t0(), b.motion.t1(), *n);
-  } else {
-    if (ts_in.is_none()) throw py::value_error("sample: give the parameters ts (or n)");
-    const Array a = as_array(ts_in, "ts");
-    if (a.ndim() > 1) throw py::value_error("ts: expected a 1-D array of parameters, got shape " + shape_text(a));
-    ts.assign(a.data(), a.data() + a.size());
+    return io::uniform_parameters(t0, t1, *n);
   }
+  if (ts_in.is_none()) throw py::value_error("sample: give the parameters ts (or n)");
+  const Array a = as_array(ts_in, "ts");
+  if (a.ndim() > 1) throw py::value_error("ts: expected a 1-D array of parameters, got shape " + shape_text(a));
+  return std::vector<double>(a.data(), a.data() + a.size());
+}
+
+/// Every quantity `g4motion sample` reports at the parameters, as arrays of N rows (the dict of
+/// sample()), computed without the GIL: sample_at(t) gives the io::MotionSample at t (an io::Error
+/// naming t, e.g. for a degenerate norm, becomes a ValueError). A parameter outside [t0, t1] is a
+/// ValueError naming its index.
+template <class SampleAt>
+py::dict sample_arrays(double t0, double t1, const std::vector<double>& ts, SampleAt sample_at) {
   const auto count = static_cast<py::ssize_t>(ts.size());
   py::array_t<double> t_out(count), pose({count, py::ssize_t{8}}), position({count, py::ssize_t{3}}),
       velocity({count, py::ssize_t{3}}), angular({count, py::ssize_t{3}}), axis({count, py::ssize_t{3}}),
@@ -320,18 +332,16 @@ py::dict sample(const Bound<M>& b, const py::object& ts_in, const std::optional<
   bool* pd = defined.mutable_data();
   {
     py::gil_scoped_release release;
-    const io::AnyMotion any(b.motion);
     const auto put = [](double* dst, std::size_t i, const Vec3& v) {
       dst[3 * i] = v.x();
       dst[3 * i + 1] = v.y();
       dst[3 * i + 2] = v.z();
     };
     for (std::size_t i = 0; i < ts.size(); ++i) {
-      if (!std::isfinite(ts[i]) || ts[i] < b.motion.t0() || ts[i] > b.motion.t1())
+      if (!std::isfinite(ts[i]) || ts[i] < t0 || ts[i] > t1)
         throw py::value_error("ts[" + std::to_string(i) + "] = " + std::to_string(ts[i]) +
-                              " is outside the domain [" + std::to_string(b.motion.t0()) + ", " +
-                              std::to_string(b.motion.t1()) + "]");
-      const io::MotionSample s = io::sample_motion(any, ts[i], point);
+                              " is outside the domain [" + std::to_string(t0) + ", " + std::to_string(t1) + "]");
+      const io::MotionSample s = sample_at(ts[i]);
       pt[i] = s.t;
       for (std::size_t j = 0; j < 8; ++j) pp[8 * i + j] = s.pose.coefficients()[j];
       put(pr, i, s.position);
@@ -352,6 +362,18 @@ py::dict sample(const Bound<M>& b, const py::object& ts_in, const std::optional<
   d["axis"] = axis;
   d["axis_defined"] = defined;
   return d;
+}
+
+/// sample(): every quantity `g4motion sample` reports, as arrays of N rows, computed without the
+/// GIL. An unevaluable or degenerate parameter raises ValueError naming t (io::sample_motion).
+template <class M>
+py::dict sample(const Bound<M>& b, const py::object& ts_in, const std::optional<long long>& n,
+                const py::object& point_in) {
+  const Vec3 point = point_in.is_none() ? b.reference_point : vec3(point_in, "point");
+  const std::vector<double> ts = sample_parameters(b.motion.t0(), b.motion.t1(), ts_in, n);
+  const io::AnyMotion any(b.motion);
+  return sample_arrays(b.motion.t0(), b.motion.t1(), ts,
+                       [&](double t) { return io::sample_motion(any, t, point); });
 }
 
 /// poses(): S(t) alone at the parameters ts, or at n equally spaced ones (for a Bézier motion by
@@ -607,6 +629,279 @@ py::tuple calc(const std::string& program, bool exact) {
   }
   return py::make_tuple(text, blades);
 }
+
+// ---- the comparison methods of `g4motion compare` (issue 8; experiments/compare.hpp) -----------
+
+#ifdef G4MOTION_PYTHON_HAS_EXPERIMENTS
+
+/// A motion of any registered method (experiments::ComparedMotion) with the spec's reference point
+/// (the point sample() follows by default) and the name of the method that built it.
+struct BoundCompared {
+  experiments::ComparedMotion motion;
+  Vec3 reference_point = Vec3::Zero();
+  std::string method;
+  std::optional<double> energy_error;  ///< zefran_kumar's discretisation error |E_K − E_2K|
+};
+
+/// The problem of a spec dict, named "spec" unless told otherwise: converted as solve(spec) converts
+/// it (to_json, io::parse_spec), so invalid input raises the same InputError with its pointer.
+experiments::CompareProblem compare_problem_of(const py::object& spec_in, const std::string& name) {
+  const io::Json j = to_json(spec_in, "", 0);
+  return experiments::problem_from_spec(io::parse_spec(j), name);
+}
+
+/// The method names asked for: each registered (std::invalid_argument → ValueError naming the
+/// known methods), none twice, at least one.
+std::vector<std::string> method_names(const py::object& methods) {
+  if (methods.is_none()) return experiments::default_methods();
+  if (py::isinstance<py::str>(methods))
+    throw py::type_error("methods: expected a list of method names, got a string");
+  std::vector<std::string> names;
+  for (const auto& h : methods) {
+    if (!py::isinstance<py::str>(h)) throw py::type_error("methods: expected method names (str)");
+    const std::string name = h.cast<std::string>();
+    (void)experiments::find_method(name);
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      throw py::value_error("methods: method '" + name + "' given twice");
+    names.push_back(name);
+  }
+  if (names.empty()) throw py::value_error("methods: no method given");
+  return names;
+}
+
+/// Builds the motion of `method` for the problem without the GIL. A method that cannot meet the
+/// constraints raises what solve() raises for them, located as io::solve locates them
+/// (io/spec.cpp): an infeasible end → InfeasibleEndError at its angular velocity, an unsupported
+/// velocity or a singular system → UnmetConstraintError, malformed constraints → InputError.
+experiments::MethodOutput construct_method(const experiments::MethodEntry& entry,
+                                           const experiments::CompareProblem& problem) {
+  const auto pointer_of = [](const fitting::ConstraintError& e, const char* field) {
+    if (!e.index()) return std::string("/poses");
+    return "/poses/" + std::to_string(*e.index()) + (field[0] ? std::string("/") + field : "");
+  };
+  const auto located = [](const std::string& pointer, const std::string& message) {
+    return pointer + ": " + message;
+  };
+  py::gil_scoped_release release;
+  try {
+    return entry.construct(problem);
+  } catch (const fitting::ConstraintError& e) {
+    using K = fitting::ConstraintError::Kind;
+    switch (e.kind()) {
+      case K::invalid: throw io::InputError(pointer_of(e, ""), e.what());
+      case K::infeasible: {
+        const std::string p = pointer_of(e, "angular_velocity");
+        std::optional<int> degree;
+        if (e.suggested_degree() > 0) degree = e.suggested_degree();
+        throw Infeasible{located(p, e.what()), e.what(), degree, std::nullopt, std::nullopt, p};
+      }
+      case K::unsupported: throw io::UnmetConstraintError(pointer_of(e, "velocity"), e.what());
+      case K::degree_too_small:
+      case K::singular: break;
+    }
+    throw io::UnmetConstraintError("/poses", e.what());
+  } catch (const fitting::InfeasibleEndError& e) {
+    throw Infeasible{located("/poses", e.what()), e.what(), std::nullopt, e.omega_norm(), e.rate(),
+                     std::string("/poses")};
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError("/poses", e.what());
+  } catch (const std::domain_error& e) {
+    throw io::UnmetConstraintError("/poses", e.what());
+  }
+}
+
+BoundCompared method_motion(const py::object& spec, const std::string& method) {
+  const experiments::MethodEntry& entry = experiments::find_method(method);
+  const experiments::CompareProblem problem = compare_problem_of(spec, "spec");
+  experiments::MethodOutput out = construct_method(entry, problem);
+  return BoundCompared{std::move(out.motion), problem.problem.reference_point, method, out.energy_error};
+}
+
+void check_compared_parameter(const experiments::ComparedMotion& m, double t) {
+  if (!std::isfinite(t) || t < m.t0() || t > m.t1())
+    throw py::value_error("t = " + std::to_string(t) + " is outside the domain [" + std::to_string(m.t0()) +
+                          ", " + std::to_string(m.t1()) + "]");
+}
+
+/// sample() of a compared motion: what BezierMotion.sample reports (the same keys and shapes), from
+/// motion/kinematics.hpp's kinematics() on the method's exact S, S′, S″, with io::sample_motion's
+/// checks and output conventions (io::sample_from_kinematics). Without the GIL.
+py::dict sample_compared(const BoundCompared& b, const py::object& ts_in, const std::optional<long long>& n,
+                         const py::object& point_in) {
+  const experiments::ComparedMotion& m = b.motion;
+  const Vec3 point = point_in.is_none() ? b.reference_point : vec3(point_in, "point");
+  const std::vector<double> ts = sample_parameters(m.t0(), m.t1(), ts_in, n);
+  return sample_arrays(m.t0(), m.t1(), ts, [&](double t) {
+    Kinematics<double> k;
+    try {
+      k = kinematics(m, t, point);
+    } catch (const std::exception& e) {
+      throw py::value_error("the motion cannot be evaluated at t = " + std::to_string(t) + ": " + e.what());
+    }
+    return io::sample_from_kinematics(k, t);
+  });
+}
+
+py::array_t<double> points_array(const std::vector<Vec3>& points) {
+  py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t{3}});
+  double* p = out.mutable_data();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    p[3 * i] = points[i].x();
+    p[3 * i + 1] = points[i].y();
+    p[3 * i + 2] = points[i].z();
+  }
+  return out;
+}
+
+py::array_t<double> values_array(const std::vector<double>& values) {
+  py::array_t<double> out(static_cast<py::ssize_t>(values.size()));
+  std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
+/// One MethodRow (experiments/compare.hpp) as a dict of its fields. Unset values are None, and so
+/// is every number of a failed row (results.csv leaves those fields empty); meets_constraints of a
+/// failed row is False.
+py::dict row_dict(const experiments::MethodRow& r) {
+  const auto number = [&](double x) -> py::object { return r.ok ? py::object(py::float_(x)) : py::none(); };
+  const auto optional_number = [&](const std::optional<double>& x) -> py::object {
+    return r.ok ? optional_object(x) : py::none();
+  };
+  py::dict d;
+  d["problem"] = r.problem;
+  d["method"] = r.method;
+  d["ok"] = r.ok;
+  d["reason"] = r.reason;
+  d["residual_position"] = number(r.residual_position);
+  d["residual_rotation"] = number(r.residual_rotation);
+  d["residual_velocity"] = number(r.residual_velocity);
+  d["residual_angular_velocity"] = number(r.residual_angular_velocity);
+  d["energy_acc"] = number(r.energy_acc);
+  d["energy_ratio"] = optional_number(r.energy_ratio);
+  d["energy_swept"] = number(r.energy_swept);
+  d["max_speed"] = number(r.max_speed);
+  d["max_angular_speed"] = number(r.max_angular_speed);
+  d["path_length"] = number(r.path_length);
+  d["world_frame_defect"] = number(r.world_frame_defect);
+  d["body_frame_defect"] = number(r.body_frame_defect);
+  d["construct_us"] = number(r.construct_us);
+  d["eval_ns"] = number(r.eval_ns);
+  d["path_deviation"] = optional_number(r.path_deviation);
+  d["energy_error"] = optional_number(r.energy_error);
+  d["meets_constraints"] = r.ok && r.meets_constraints;
+  return d;
+}
+
+/// compare(spec, methods, profiles): compare_problem on the spec's problem (without the GIL), one
+/// dict per method in the order asked for; with profiles, each succeeded row also has "profile"
+/// (t, position (N, 3), axes (3, N, 3), speed, angular_speed — profiles.json's sampling), a failed
+/// row None.
+py::list compare(const py::object& spec, const py::object& methods, bool profiles, const std::string& name) {
+  const std::vector<std::string> names = method_names(methods);
+  const experiments::CompareProblem problem = compare_problem_of(spec, name);
+  experiments::CompareOptions options;
+  options.profiles = profiles;
+  experiments::ProblemResult result;
+  {
+    py::gil_scoped_release release;
+    result = experiments::compare_problem(problem, names, options);
+  }
+  py::list out;
+  for (const experiments::MethodRow& r : result.rows) {
+    py::dict d = row_dict(r);
+    if (profiles) {
+      const auto p = std::find_if(result.profiles.begin(), result.profiles.end(),
+                                  [&](const experiments::MethodProfile& mp) { return mp.method == r.method; });
+      if (p == result.profiles.end()) {
+        d["profile"] = py::none();
+      } else {
+        py::dict prof;
+        prof["t"] = values_array(p->paths.t);
+        prof["position"] = points_array(p->paths.reference);
+        const std::size_t n = p->paths.t.size();
+        py::array_t<double> axes({py::ssize_t{3}, static_cast<py::ssize_t>(n), py::ssize_t{3}});
+        double* pa = axes.mutable_data();
+        for (std::size_t k = 0; k < 3; ++k)
+          for (std::size_t i = 0; i < n && i < p->paths.axes[k].size(); ++i)
+            for (std::size_t c = 0; c < 3; ++c) pa[(k * n + i) * 3 + c] = p->paths.axes[k][i][static_cast<Eigen::Index>(c)];
+        prof["axes"] = axes;
+        prof["speed"] = values_array(p->speed);
+        prof["angular_speed"] = values_array(p->angular_speed);
+        d["profile"] = prof;
+      }
+    }
+    out.append(d);
+  }
+  return out;
+}
+
+void bind_compare(py::module_& m) {
+  py::class_<BoundCompared>(m, "ComparedMotion",
+                            "The motion of one method of `g4motion compare` (experiments/compare.hpp), built "
+                            "by method_motion(spec, method): exact S, S′, S″ on its domain.")
+      .def("evaluate",
+           [](const BoundCompared& b, double t) {
+             check_compared_parameter(b.motion, t);
+             return b.motion.evaluate(t);
+           },
+           py::arg("t"), "S(t) as evaluated (not normalized).")
+      .def("__call__",
+           [](const BoundCompared& b, double t) {
+             check_compared_parameter(b.motion, t);
+             return b.motion.evaluate(t);
+           },
+           py::arg("t"))
+      .def("derivative",
+           [](const BoundCompared& b, double t, int order) {
+             check_compared_parameter(b.motion, t);
+             if (order < 0 || order > experiments::ComparedMotion::kMaxDerivativeOrder)
+               throw py::value_error("derivative: order must be in [0, " +
+                                     std::to_string(experiments::ComparedMotion::kMaxDerivativeOrder) +
+                                     "] for a compared motion");
+             return b.motion.derivative(t, order);
+           },
+           py::arg("t"), py::arg("order") = 1, "d^k S/dt^k at t (exact), k = 0, 1, 2.")
+      .def("sample", &sample_compared, py::arg("ts") = py::none(), py::kw_only(), py::arg("n") = py::none(),
+           py::arg("point") = py::none(),
+           "Kinematics at the parameters ts (or n equally spaced ones, ends included) of the body "
+           "point `point` (default: the spec's reference point): the dict of BezierMotion.sample "
+           "(t, pose, position, velocity, angular_velocity, axis, angle, axis_defined).")
+      .def_property_readonly("domain", [](const BoundCompared& b) { return py::make_tuple(b.motion.t0(), b.motion.t1()); })
+      .def_property_readonly("breakpoints", [](const BoundCompared& b) { return values_array(b.motion.breakpoints()); },
+                             "t0, the interior breakpoints (or knots) of the method's motion, t1.")
+      .def_property_readonly("reference_point", [](const BoundCompared& b) { return array3(b.reference_point); })
+      .def_property_readonly("method", [](const BoundCompared& b) { return b.method; })
+      .def_property_readonly("energy_error", [](const BoundCompared& b) { return optional_object(b.energy_error); },
+                             "zefran_kumar's discretisation error |E_K − E_2K| (None for the other methods).")
+      .def("__repr__", [](const BoundCompared& b) {
+        std::ostringstream s;
+        s << "ComparedMotion(method=" << b.method << ", domain=[" << b.motion.t0() << ", " << b.motion.t1()
+          << "], pieces=" << (b.motion.breakpoints().size() - 1) << ")";
+        return s.str();
+      });
+
+  m.def("methods", [] {
+    py::list out;
+    for (const experiments::MethodEntry& e : experiments::method_registry()) out.append(py::make_tuple(e.name, e.description));
+    return out;
+  }, "The methods of `g4motion compare`: a list of (name, description), in the order of results.csv.");
+  m.def("default_methods", [] { return experiments::default_methods(); },
+        "The methods compare() runs by default: every registered one but zefran_kumar.");
+  m.def("method_motion", &method_motion, py::arg("spec"), py::arg("method"),
+        "The motion the comparison method `method` builds for a spec (a dict of the JSON structure of "
+        "io/spec.hpp; its degree and motion kind are not used), a ComparedMotion. ValueError naming "
+        "the known methods for an unknown one; InputError/UnmetConstraintError/InfeasibleEndError "
+        "when the method cannot meet the constraints.");
+  m.def("compare", &compare, py::arg("spec"), py::arg("methods") = py::none(), py::kw_only(),
+        py::arg("profiles") = false, py::arg("name") = "spec",
+        "What `g4motion compare` measures for a spec: one dict per method (default: default_methods()) "
+        "with the fields of results.csv (None for unset values and for the numbers of a failed row). A "
+        "method that fails gives a row with ok False and its reason, never an exception. With "
+        "profiles=True each row also has 'profile' (t, position, axes, speed, angular_speed; None "
+        "for a failed row). The GIL is released while it runs.");
+}
+
+#endif  // G4MOTION_PYTHON_HAS_EXPERIMENTS
 
 // ---- Pose helpers ----------------------------------------------------------------------------------
 
@@ -903,4 +1198,12 @@ PYBIND11_MODULE(_g4motion, m) {
         "coefficients fractions.Fraction when exact, float otherwise; the scalar blade is \"1\". "
         "Raises CalcError.");
   m.attr("kMaxDegree") = kMaxDegree;
+
+  // ---- the comparison methods (issue 8), when the module is built with g4motion::experiments ----
+#ifdef G4MOTION_PYTHON_HAS_EXPERIMENTS
+  bind_compare(m);
+  m.attr("has_compare") = true;
+#else
+  m.attr("has_compare") = false;
+#endif
 }

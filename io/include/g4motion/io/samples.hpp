@@ -10,6 +10,7 @@
 
 #include "g4motion/io/json.hpp"
 #include "g4motion/io/motion_file.hpp"
+#include "g4motion/motion/kinematics.hpp"
 
 namespace g4motion::io {
 
@@ -28,6 +29,11 @@ std::vector<double> uniform_parameters(double t0, double t1, long long n);
 /// names t when the motion cannot be evaluated there, its norm S̄(t)S(t) is (close to) zero
 /// (kinematics() flags it degenerate), or a value is not finite.
 MotionSample sample_motion(const AnyMotion& motion, double t, const Vector3<double>& point);
+
+/// The sample at t from the kinematics of any motion there (kinematics(m, t, point)), with the
+/// checks of sample_motion (io::Error naming t for a degenerate norm or a non-finite value) and its
+/// output convention (no negative zeros).
+MotionSample sample_from_kinematics(const Kinematics<double>& k, double t);
 
 /// The samples as a JSON array of objects {t, pose, position, velocity, axis, axis_defined, angle,
 /// angular_velocity}.
