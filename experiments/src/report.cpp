@@ -184,8 +184,8 @@ std::string method_table(const Json& e) {
   return r.str();
 }
 
-// The energy ratios of every method on every example, set against Section 6's finding that its
-// motions look similar to those of [33], [34].
+// The energy ratios of every method on every example (what they say about the paper's own
+// examples is a note of the examples document).
 std::string energy_ratio_table(const Json& examples) {
   std::ostringstream r;
   std::vector<std::string> names;
@@ -222,10 +222,8 @@ std::string energy_ratio_table(const Json& examples) {
   if (any)
     r << "\nThe paper's Bézier motion (`g4_bezier`) takes " << fmt::format("{:.2f}", lo) << "–"
       << fmt::format("{:.2f}", hi)
-      << " times the least covariant-acceleration energy on these examples. Section 6 finds its "
-         "results \"visually very similar in form\" to those of [34] and \"similar to those "
-         "shown in [33]\"; the energy that those sources minimise measures how far from their optimum "
-         "the motions are. The per-example tables above give the other metrics.\n\n";
+      << " times the least covariant-acceleration energy on these examples. The per-example "
+         "tables above give the other metrics.\n\n";
   return r.str();
 }
 
@@ -388,10 +386,16 @@ std::string reproduction_report(const Json& results, const ReportData& data,
   // conventions.md reports), then the notes of the examples document.
   r << energy_ratio_table(ex);
   r << "## What does not reproduce (and what had to be inferred)\n\n";
-  r << "1. **\"Matched exactly\" by finite differences.** Section 6 says the tables were derived "
-       "by "
-       "finite differences with step 0.001 and that the constraints are matched exactly. No scheme "
-       "with that step does. Measured worst deviations of v, Ω (largest component) from the "
+  bool any_table = false;
+  for (auto it = ex.begin(); it != ex.end(); ++it)
+    any_table = any_table || !it.value()["worst_exact_vs_printed_table"].is_null();
+  if (any_table)
+    r << "1. **\"Matched exactly\" by finite differences.** Section 6 says the tables were derived "
+         "by finite differences with step 0.001 and that the constraints are matched exactly. No "
+         "scheme with that step does. ";
+  else
+    r << "1. **Finite differences with h = 0.001** (the step of Section 6). ";
+  r << "Measured worst deviations of v, Ω (largest component) from the "
        "constraints:\n\n| example | forward/backward | three-point one-sided | central | exact |\n"
        "|---|---|---|---|---|\n";
   bool agree = true, compared = false;
@@ -420,9 +424,6 @@ std::string reproduction_report(const Json& results, const ReportData& data,
                   "same numbers to the precision quoted there). "
                 : "**Our measurements do not all agree** with these (difference above 10% for at "
                   "least one entry; see the table). ");
-  bool any_table = false;
-  for (auto it = ex.begin(); it != ex.end(); ++it)
-    any_table = any_table || !it.value()["worst_exact_vs_printed_table"].is_null();
   r << "The exact derivatives meet the constraints to rounding error";
   if (any_table)
     r << ", and the printed tables agree with the exact values to " << g3(worst_table)
@@ -447,7 +448,8 @@ std::string reproduction_report(const Json& results, const ReportData& data,
        "exact "
        "(from Rᵀ A′ − A′ᵀ R = Ω_b P + P Ω_b); they were checked against central differences with "
        "h = 1e-5. This is a standard matrix-space construction, not the optimized matrix-metric "
-       "motions of the papers the examples come from ([33], [34]).\n"
+       "motions of Belta & Kumar and Žefran & Kumar (the paper's [34], [33]; they are the "
+       "comparison methods `belta_kumar` and `zefran_kumar`).\n"
     << "- **the comparison methods** (the tables \"Every comparison method\"): the methods of "
        "`g4motion compare`, each built from the example's constraints (not from the Bézier "
        "control poses): `g4_bezier` (this paper, as `g4motion solve` builds it), `g4_bspline`, "

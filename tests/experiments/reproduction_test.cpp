@@ -236,6 +236,8 @@ TEST(Reproduction, AUsersExampleGetsNoClaimAboutThePaperAndItsOwnAngleUnit) {
   EXPECT_EQ(r.report.find("The paper does not print"), std::string::npos);
   EXPECT_EQ(r.report.find("printed tables agree"), std::string::npos);
   EXPECT_NE(r.report.find("gives no printed control poses"), std::string::npos);
+  EXPECT_EQ(r.report.find("Section 6 says"), std::string::npos);
+  EXPECT_EQ(r.report.find("visually"), std::string::npos);
 }
 
 TEST(Reproduction, TheReadySpecsAreTheExamplesSolveSpecs) {
