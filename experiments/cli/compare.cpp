@@ -33,6 +33,7 @@
 #include "commands.hpp"
 #include "g4motion/experiments/compare.hpp"
 #include "g4motion/io/errors.hpp"
+#include "g4motion/io/limits.hpp"
 #include "g4motion/io/files.hpp"
 #include "g4motion/io/spec.hpp"
 
@@ -118,8 +119,12 @@ int run_compare(const Args& args, std::ostream& out, std::ostream& err) {
   if (out_dir.empty()) return cmd.usage_error("--out needs a value", err);
   if (app.count("--script") && script.empty()) return cmd.usage_error("--script needs a value", err);
   if (threads < 1) return cmd.usage_error("--threads must be at least 1", err);
-  if (suite && (*suite < 1 || *suite > 100000000))
-    return cmd.usage_error("--suite N needs 1 <= N <= 100000000", err);
+  // A run keeps its results until it writes them, and a merge holds every shard's: a suite has at
+  // most limits::kMaxSuiteProblems problems (--shard splits the work, not the memory of the merge).
+  if (suite && (*suite < 1 || *suite > static_cast<std::size_t>(io::limits::kMaxSuiteProblems)))
+    return cmd.usage_error("--suite N needs 1 <= N <= " + std::to_string(io::limits::kMaxSuiteProblems) +
+                               " (the limit of problems in one suite)",
+                           err);
   if (script.empty()) script = experiments::default_compare_figures_script();
   const std::optional<std::string> figures_script =
       figures ? std::optional<std::string>(script) : std::nullopt;

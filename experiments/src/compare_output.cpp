@@ -17,6 +17,7 @@
 #include "g4motion/experiments/reproduction.hpp"
 #include "g4motion/io/errors.hpp"
 #include "g4motion/io/files.hpp"
+#include "g4motion/io/limits.hpp"
 
 namespace g4motion::experiments {
 
@@ -363,13 +364,16 @@ CompareRun merge_run_directories(const std::vector<std::string>& dirs) {
         throw io::InputError(dirs[d] + "/run.json", "shard " + k + " is merged twice");
     run.info.shards.insert(run.info.shards.end(), info.shards.begin(), info.shards.end());
     std::set<std::string> mine;
-    for (MethodRow& r : parse_results_csv(io::read_text_file(csv), csv)) {
+    for (MethodRow& r : parse_results_csv(io::read_text_file(csv, io::limits::kMaxResultsCsvBytes), csv)) {
       if (seen.count(r.problem))
         throw io::InputError(csv, "problem " + r.problem + " is in more than one directory");
       mine.insert(r.problem);
       run.rows.push_back(std::move(r));
     }
     seen.insert(mine.begin(), mine.end());
+    if (seen.size() > static_cast<std::size_t>(io::limits::kMaxSuiteProblems))
+      throw io::InputError(csv, "the merged run has more than " + std::to_string(io::limits::kMaxSuiteProblems) +
+                                    " problems, the limit of one suite");
   }
   bool numeric = true;
   for (const MethodRow& r : run.rows) numeric = numeric && all_digits(r.problem);

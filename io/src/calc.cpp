@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -30,6 +31,7 @@ using calc::kMaxExponent;
 using calc::kMaxPower;
 using calc::kMaxPowerSpan;
 using calc::kMaxProductWork;
+using calc::kMaxProgramWork;
 using calc::Node;
 using calc::NodeKind;
 
@@ -188,7 +190,31 @@ class Evaluator {
  private:
   static MV from_scalar(const L& c) { return MV::scalar(c); }
 
+  // The value of a node; in --float mode (T = double) an error at the node where a coefficient
+  // overflows double precision or becomes undefined (inf - inf, 0 * inf), never an inf or nan.
   MV eval(const Node& n) {
+    MV x = eval_node(n);
+    check_finite(x, n.pos);
+    return x;
+  }
+
+  static void check_finite(const MV& x, std::size_t pos) {
+    if constexpr (std::is_floating_point_v<T>) {
+      for (int m = 0; m < kBladeCount; ++m) {
+        for (const auto& term : x[m].terms()) {
+          if (!std::isfinite(term.second)) {
+            throw CalcEvalError(pos, "the " + blade_name(m) + " coefficient is " +
+                                         coefficient_string(term.second) +
+                                         " in double precision (--float); evaluate it exactly");
+          }
+        }
+      }
+    } else {
+      (void)x, (void)pos;
+    }
+  }
+
+  MV eval_node(const Node& n) {
     switch (n.kind) {
       case NodeKind::Number:
         return guarded(n.pos, [&] { return from_scalar(L(parse_literal<T>(n.text))); });
@@ -203,6 +229,7 @@ class Evaluator {
         for (std::size_t k = 1; k < n.children.size(); ++k) {
           const MV x = eval(n.children[k]);
           acc = guarded(n.op_pos[k], [&] { return n.ops[k] == '+' ? acc + x : acc - x; });
+          check_finite(acc, n.op_pos[k]);
         }
         return acc;
       }
@@ -211,6 +238,7 @@ class Evaluator {
         for (std::size_t k = 1; k < n.children.size(); ++k) {
           const MV x = eval(n.children[k]);
           acc = n.ops[k] == '*' ? multiply(acc, x, n.op_pos[k]) : divide(acc, x, n.op_pos[k]);
+          check_finite(acc, n.op_pos[k]);
         }
         return acc;
       }
@@ -283,7 +311,7 @@ class Evaluator {
     }
     return hi - lo;
   }
-  static void check_product_size(const MV& a, const MV& b, std::size_t pos) {
+  void check_product_size(const MV& a, const MV& b, std::size_t pos) {
     const Size sa = size_of(a), sb = size_of(b);
     const std::int64_t work = (sa.terms * (1 + sa.bits / 64)) * (sb.terms * (1 + sb.bits / 64));
     if (work > kMaxProductWork || sa.bits + sb.bits > kMaxBits || sa.power + sb.power > kMaxPower) {
@@ -294,6 +322,13 @@ class Evaluator {
                                    std::to_string(kMaxBits) +
                                    "-bit coefficients and powers of \xCE\xB5 up to \xC2\xB1" +
                                    std::to_string(kMaxPower) + ")");
+    }
+    // The whole program's products share one budget, so that many products each under the limit
+    // cannot add up to minutes.
+    program_work_ += work;
+    if (program_work_ > kMaxProgramWork) {
+      throw CalcEvalError(pos, "the program needs too much work (its products together may take about " +
+                                   std::to_string(kMaxProgramWork) + " coefficient-limb products)");
     }
   }
 
@@ -507,6 +542,7 @@ class Evaluator {
   }
 
   std::map<std::string, MV, std::less<>> vars_;
+  std::int64_t program_work_ = 0;  ///< the work of the products so far (kMaxProgramWork)
 };
 
 // ---- output ---------------------------------------------------------------------------------
@@ -618,6 +654,10 @@ Multivector<T> value_from_json(const nlohmann::json& j) {
 
 template <class T>
 Multivector<T> evaluate_calc_as(std::string_view program) {
+  if (program.size() > limits::kMaxCalcProgramBytes)
+    throw CalcParseError(limits::kMaxCalcProgramBytes,
+                         "the program is " + std::to_string(program.size()) + " bytes, more than the limit of " +
+                             std::to_string(limits::kMaxCalcProgramBytes) + " bytes");
   return Evaluator<T>().run(calc::parse(program));
 }
 template CalcExact evaluate_calc_as<cpp_rational>(std::string_view);

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,45 +12,106 @@
 
 namespace g4motion::io {
 
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw IoError("cannot read '" + path + "'");
-  return ss.str();
+namespace {
+
+std::string mebibytes(std::size_t bytes) {
+  return bytes % (std::size_t{1} << 20) == 0 ? std::to_string(bytes >> 20) + " MiB"
+                                             : std::to_string(bytes) + " bytes";
 }
 
-std::string read_stream(std::istream& in, const std::string& name) {
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+InputError too_large(const std::string& name, const std::string& size, std::size_t max_bytes) {
+  return InputError("", name + " is " + size + ", more than the limit of " + mebibytes(max_bytes) +
+                            " for one input");
+}
+
+// At most max_bytes of `in` (an InputError past that, before reading more).
+std::string read_limited(std::istream& in, const std::string& name, std::size_t max_bytes) {
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (text.size() + got > max_bytes) throw too_large(name, "larger", max_bytes);
+    text.append(chunk, got);
+    if (in.eof()) break;
+  }
   if (in.bad()) throw IoError("cannot read " + name);
   return text;
 }
 
-void write_file_atomically(const std::string& path, const std::string& content) {
+}  // namespace
+
+std::string read_text_file(const std::string& path, std::size_t max_bytes) {
   namespace fs = std::filesystem;
-  const fs::path target(path);
-  fs::path tmp = target;
-  tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError("cannot write '" + tmp.string() + "'");
-    out << content;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw IoError("cannot write '" + tmp.string() + "'");
-    }
-  }
   std::error_code ec;
-  fs::rename(tmp, target, ec);
+  // A regular file says its size: refuse a large one before reading it.
+  if (fs::is_regular_file(path, ec)) {
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > max_bytes) throw too_large("'" + path + "'", std::to_string(size) + " bytes", max_bytes);
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError("cannot open '" + path + "'");
+  return read_limited(in, "'" + path + "'", max_bytes);
+}
+
+std::string read_stream(std::istream& in, const std::string& name, std::size_t max_bytes) {
+  return read_limited(in, name, max_bytes);
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  // A device or pipe (/dev/null, /dev/stdout, a FIFO) is written directly: renaming a file over it
+  // would replace it.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path_, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_directory(status)) {
+    direct_ = true;
+    out_.open(path_, std::ios::binary);
+    if (!out_) throw IoError("cannot write '" + path_ + "'");
+    return;
+  }
+  std::filesystem::path tmp(path_);
+  tmp += ".tmp." + std::to_string(::getpid());
+  temp_ = tmp.string();
+  out_.open(temp_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw IoError("cannot write '" + temp_ + "'");
+}
+
+AtomicFile::~AtomicFile() {
+  if (committed_ || direct_) return;
+  out_.close();
+  std::error_code ignored;
+  std::filesystem::remove(temp_, ignored);
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  if (direct_) {
+    committed_ = true;
+    if (!out_) throw IoError("cannot write '" + path_ + "'");
+    return;
+  }
+  const bool written = static_cast<bool>(out_);
+  out_.close();
+  std::error_code ec;
+  if (!written || out_.fail()) {
+    std::filesystem::remove(temp_, ec);
+    committed_ = true;  // nothing left to remove
+    throw IoError("cannot write '" + temp_ + "'");
+  }
+  std::filesystem::rename(temp_, path_, ec);
   if (ec) {
     std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw IoError("cannot rename to '" + path + "': " + ec.message());
+    std::filesystem::remove(temp_, ignored);
+    committed_ = true;
+    throw IoError("cannot rename to '" + path_ + "': " + ec.message());
   }
+  committed_ = true;
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  AtomicFile file(path);
+  file.stream() << content;
+  file.commit();
 }
 
 }  // namespace g4motion::io

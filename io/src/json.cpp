@@ -1,6 +1,9 @@
 #include "g4motion/io/json.hpp"
 
+#include "g4motion/io/limits.hpp"
+
 #include <cmath>
+#include <set>
 
 namespace g4motion::io {
 
@@ -21,7 +24,11 @@ Json parse_json(const std::string& text, std::string_view syntax_prefix) {
     bool array;
     std::size_t index;
     std::string key;
+    std::set<std::string> keys;  ///< the keys of the object so far (duplicates are refused)
   };
+  if (text.size() > limits::kMaxInputBytes)
+    throw InputError("", "the input is " + std::to_string(text.size()) + " bytes, more than the limit of " +
+                             std::to_string(limits::kMaxInputBytes >> 20) + " MiB for one input");
   std::vector<Frame> stack;
   auto pointer = [&] {
     std::string p;
@@ -36,10 +43,18 @@ Json parse_json(const std::string& text, std::string_view syntax_prefix) {
       if (depth > kMaxJsonDepth)
         throw InputError(pointer(), "JSON nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
       switch (event) {
-        case Json::parse_event_t::object_start: stack.push_back({false, 0, ""}); break;
-        case Json::parse_event_t::array_start: stack.push_back({true, 0, ""}); break;
+        case Json::parse_event_t::object_start: stack.push_back({false, 0, "", {}}); break;
+        case Json::parse_event_t::array_start: stack.push_back({true, 0, "", {}}); break;
         case Json::parse_event_t::key:
-          if (!stack.empty() && parsed.is_string()) stack.back().key = parsed.get<std::string>();
+          if (!stack.empty() && parsed.is_string()) {
+            Frame& object = stack.back();
+            object.key = parsed.get<std::string>();
+            // nlohmann keeps the last of duplicate keys silently; a reader would then see another
+            // document than its author does.
+            if (!object.keys.insert(object.key).second)
+              throw InputError(pointer(), "duplicate key \"" + object.key +
+                                              "\" (each key may appear once in an object)");
+          }
           break;
         case Json::parse_event_t::object_end:
         case Json::parse_event_t::array_end:

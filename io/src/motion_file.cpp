@@ -3,6 +3,7 @@
 #include <string>
 
 #include "g4motion/io/files.hpp"
+#include "g4motion/io/limits.hpp"
 
 namespace g4motion::io {
 
@@ -30,6 +31,9 @@ MotionFile parse_motion_file(const Json& j) {
   const auto& jp = j["control_poses"];
   if (!jp.is_array()) throw InputError("/control_poses", "expected an array of poses");
   const std::size_t n_poses = jp.size();
+  if (n_poses > limits::kMaxPoses)
+    throw InputError("/control_poses", std::to_string(n_poses) + " control poses, more than the limit of " +
+                                           std::to_string(limits::kMaxPoses));
   if (m.kind != "bspline" && n_poses != static_cast<std::size_t>(m.degree) + 1)
     throw InputError("/control_poses", "a degree-" + std::to_string(m.degree) + " " + m.kind +
                                                 " motion needs " + std::to_string(m.degree + 1) +

@@ -1,5 +1,7 @@
 #include "g4motion/io/spec.hpp"
 
+#include "g4motion/io/limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -106,6 +108,9 @@ SolveSpec parse_spec(const Json& j) {
   const Json& poses = require_field(j, "poses", "");
   if (!poses.is_array()) throw InputError("/poses", "expected an array of poses");
   if (poses.size() < 2) throw InputError("/poses", "at least two poses are required, got " + std::to_string(poses.size()));
+  if (poses.size() > limits::kMaxPoses)
+    throw InputError("/poses", std::to_string(poses.size()) + " poses, more than the limit of " +
+                                   std::to_string(limits::kMaxPoses));
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const std::string ptr = "/poses/" + std::to_string(i);
     const Json& p = poses[i];

@@ -49,6 +49,7 @@
 #include "g4motion/io/calc_parser.hpp"
 #include "g4motion/io/errors.hpp"
 #include "g4motion/io/json.hpp"
+#include "g4motion/io/limits.hpp"
 #include "g4motion/io/motion_file.hpp"
 #include "g4motion/io/samples.hpp"
 #include "g4motion/io/spec.hpp"
@@ -302,12 +303,15 @@ std::vector<double> sample_parameters(double t0, double t1, const py::object& ts
                                       const std::optional<long long>& n) {
   if (n) {
     if (!ts_in.is_none()) throw py::value_error("sample: give either ts or n, not both");
-    if (*n < 1) throw py::value_error("sample: n must be at least 1");
+    if (*n < 1 || *n > io::limits::kMaxSamples)
+      throw py::value_error("sample: n must be between 1 and " + std::to_string(io::limits::kMaxSamples));
     return io::uniform_parameters(t0, t1, *n);
   }
   if (ts_in.is_none()) throw py::value_error("sample: give the parameters ts (or n)");
   const Array a = as_array(ts_in, "ts");
   if (a.ndim() > 1) throw py::value_error("ts: expected a 1-D array of parameters, got shape " + shape_text(a));
+  if (a.size() > io::limits::kMaxSamples)
+    throw py::value_error("ts: more than " + std::to_string(io::limits::kMaxSamples) + " parameters");
   return std::vector<double>(a.data(), a.data() + a.size());
 }
 
@@ -386,11 +390,14 @@ py::array_t<double> poses(const Bound<M>& b, const py::object& ts_in, const std:
   std::vector<double> ts;
   if (n) {
     if (!ts_in.is_none()) throw py::value_error("poses: give either ts or n, not both");
-    if (*n < 1) throw py::value_error("poses: n must be at least 1");
+    if (*n < 1 || *n > io::limits::kMaxSamples)
+      throw py::value_error("poses: n must be between 1 and " + std::to_string(io::limits::kMaxSamples));
   } else {
     if (ts_in.is_none()) throw py::value_error("poses: give the parameters ts (or n)");
     const Array a = as_array(ts_in, "ts");
     if (a.ndim() > 1) throw py::value_error("ts: expected a 1-D array of parameters, got shape " + shape_text(a));
+    if (a.size() > io::limits::kMaxSamples)
+      throw py::value_error("ts: more than " + std::to_string(io::limits::kMaxSamples) + " parameters");
     ts.assign(a.data(), a.data() + a.size());
     for (std::size_t i = 0; i < ts.size(); ++i)
       if (!std::isfinite(ts[i]) || ts[i] < b.motion.t0() || ts[i] > b.motion.t1())

@@ -195,6 +195,10 @@ def test_motion_bad_input(rng):
         m.sample("0.5")
     with pytest.raises(ValueError, match="/control_poses/0"):
         g4motion.load_motion({"motion": "bezier", "degree": 1, "control_poses": [[1, 2], [1] * 8]})
+    # JSON text with a key given twice is refused at that key (a dict cannot hold one twice).
+    text = '{"motion": "bezier", "degree": 1, "degree": 1, "control_poses": [[1,0,0,0,0,0,0,0], [1,0,0,0,0,0,0,0]]}'
+    with pytest.raises(g4motion.InputError, match=r'^/degree: duplicate key "degree"'):
+        g4motion.load_motion(text)
 
 
 def test_degenerate_norm_is_a_value_error():
@@ -224,3 +228,8 @@ def test_poses_alone(rng):
         b.poses([1.5])
     with pytest.raises(ValueError):
         b.poses(n=0)
+    # The limit on samples per call (io/limits.hpp: 10⁷), refused before anything is allocated.
+    with pytest.raises(ValueError, match="between 1 and 10000000"):
+        b.poses(n=10_000_001)
+    with pytest.raises(ValueError, match="between 1 and 10000000"):
+        b.sample(n=10_000_001)

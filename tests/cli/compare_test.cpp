@@ -109,6 +109,15 @@ TEST_F(CompareCommand, InvalidInputIsStatus2AndWritesNothing) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("/body/mass"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+  // A body key given twice.
+  bad = json::parse(read(spec("example1")));
+  bad["body"] = {{"mass", 2}};
+  std::string text = bad.dump();
+  text.insert(text.find("\"mass\""), "\"mass\":1,");
+  r = run({write_file("twice.json", text), "--out", out.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("twice.json: /body/mass: duplicate key"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
   // Usage errors.
   for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
            {},
@@ -118,6 +127,7 @@ TEST_F(CompareCommand, InvalidInputIsStatus2AndWritesNothing) {
            {spec("example1"), "--shard", "1/2"},
            {"--suite", "4", "--methods", "g4_bezier,nonsense"},
            {"--suite", "0"},
+           {"--suite", "1000001"},  // limits::kMaxSuiteProblems
            {spec("example1"), "--suite", "3"},
            {"--merge", out.string()},
            {"--suite", "3", "--bogus"}}) {
@@ -178,6 +188,16 @@ TEST_F(CompareCommand, ShardsMergeIntoTheUnshardedRun) {
   const Result b = run({"--merge", whole.string(), other.string(), "--out", bad.string()});
   EXPECT_EQ(b.status, 2) << b.err;
   EXPECT_FALSE(fs::exists(bad));
+  // A run.json with a key given twice is refused, naming it.
+  {
+    std::string run_json = read(other / "run.json");
+    run_json.insert(1, "\"seed\": 12, ");
+    std::ofstream(other / "run.json") << run_json;
+    const Result d = run({"--merge", whole.string(), other.string(), "--out", bad.string()});
+    EXPECT_EQ(d.status, 2) << d.err;
+    EXPECT_NE(d.err.find("/seed: duplicate key"), std::string::npos) << d.err;
+    EXPECT_FALSE(fs::exists(bad));
+  }
   // A missing directory is an I/O error.
   EXPECT_EQ(run({"--merge", (dir_ / "missing").string(), "--out", bad.string()}).status, 1);
   EXPECT_FALSE(fs::exists(bad));

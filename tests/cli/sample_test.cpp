@@ -225,6 +225,16 @@ TEST_F(SampleCommand, MalformedFilesExit2NamingTheField) {
     EXPECT_NE(r.err.find(std::string(c.pointer) + ":"), std::string::npos) << c.pointer << " not in: " << r.err;
     EXPECT_TRUE(r.out.empty());
   }
+  // A key given twice (the last one would silently win).
+  {
+    std::string text = bezier_.dump();
+    text.insert(1, "\"degree\": 4, ");
+    std::ofstream(dir_ / "duplicate.json") << text;
+    const Result r = sample({(dir_ / "duplicate.json").string(), "--n", "3"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("/degree: duplicate key"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
   // Not JSON at all.
   std::ofstream(dir_ / "broken.json") << "{\"motion\": ";
   EXPECT_EQ(sample({(dir_ / "broken.json").string(), "--n", "3"}).status, 2);
@@ -238,6 +248,7 @@ TEST_F(SampleCommand, MalformedArgumentsExit2NamingTheArgument) {
       {{f}, "--t and --n"},
       {{f, "--t", "2", "--n", "3"}, "--t and --n"},
       {{f, "--n", "0"}, "--n"},
+      {{f, "--n", "10000001"}, "--n: must be between 1 and 10000000"},  // limits::kMaxSamples
       {{f, "--n", "3x"}, "--n"},
       {{f, "--n"}, "--n"},
       {{f, "--t", "2,abc"}, "--t (item 2)"},

@@ -125,6 +125,13 @@ TEST_F(SolveCommand, InvalidInputNamesTheField) {
       {"velocity alone", with([](json& s) { s["poses"][0].erase("angular_velocity"); }), "/poses/0/angular_velocity"},
       {"bad motion", with([](json& s) { s["motion"] = "nurbs"; }), "/motion"},
       {"bad unit", with([](json& s) { s["angle_unit"] = "grad"; }), "/angle_unit"},
+      // Two "velocity" entries: nlohmann would keep the last one silently.
+      {"duplicate key", [&] {
+         std::string t = good.dump();
+         const std::string key = "\"velocity\":";
+         return t.replace(t.find(key), key.size(), key + "[9,9,9]," + key);
+       }(), "/poses/0/velocity"},
+      {"duplicate top-level key", "{\"degree\": 5, " + good.dump().substr(1) , "/degree"},
       {"bspline without end velocity", with([](json& s) { s["motion"] = "bspline"; s.erase("degree"); s["poses"][2].erase("velocity"); s["poses"][2].erase("angular_velocity"); }), "/poses/2/velocity"},
   };
   for (const Case& c : cases) {

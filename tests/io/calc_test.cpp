@@ -441,8 +441,9 @@ TEST(CalcErrors, EvaluationErrors) {
 }
 
 TEST(CalcErrors, PathologicalInputIsRejectedQuickly) {
-  // Deep nesting: an error, not a stack overflow.
-  const std::string deep = std::string(100000, '(') + "1" + std::string(100000, ')');
+  // Deep nesting: an error, not a stack overflow (100 times kMaxDepth, within the program length
+  // limit).
+  const std::string deep = std::string(25600, '(') + "1" + std::string(25600, ')');
   EXPECT_TRUE(contains(failure(deep).message, "nested too deeply"));
   EXPECT_TRUE(contains(failure("e1*" + std::string(5000, '-') + "1").message, "nested too deeply"));
   EXPECT_TRUE(failure("2" + std::string(5000, '^') + "2").malformed);

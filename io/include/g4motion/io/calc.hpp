@@ -29,6 +29,7 @@
 #include "g4motion/algebra/multivector.hpp"
 #include "g4motion/io/calc_parser.hpp"
 #include "g4motion/io/errors.hpp"
+#include "g4motion/io/limits.hpp"
 
 namespace g4motion::io {
 
@@ -51,6 +52,9 @@ inline constexpr std::int64_t kMaxExponent = 4096;
 /// numerator or denominator; it may not exceed kMaxProductWork (about a second of work). No
 /// coefficient may grow beyond kMaxBits bits, and no power of ε beyond ±kMaxPower may appear.
 inline constexpr std::int64_t kMaxProductWork = std::int64_t{1} << 22;
+/// The products of one program together may not exceed this much work (about 8 products at the
+/// limit: a few seconds).
+inline constexpr std::int64_t kMaxProgramWork = 8 * kMaxProductWork;
 inline constexpr std::int64_t kMaxBits = std::int64_t{1} << 18;
 inline constexpr std::int64_t kMaxPower = std::int64_t{1} << 20;
 /// A power x^k is refused at once if k times the span of powers of ε in x exceeds this.

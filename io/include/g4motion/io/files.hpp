@@ -3,20 +3,50 @@
 // which is then renamed over the target.
 #pragma once
 
+#include <cstddef>
+#include <fstream>
 #include <istream>
 #include <string>
 #include <vector>
 
 #include "g4motion/io/errors.hpp"
+#include "g4motion/io/limits.hpp"
 
 namespace g4motion::io {
 
-/// The whole content of `path`; IoError("cannot open '<path>'") or ("cannot read '<path>'").
-std::string read_text_file(const std::string& path);
-/// The whole content of a stream (standard input); IoError on a read error.
-std::string read_stream(std::istream& in, const std::string& name = "standard input");
-/// Writes `content` to `path` whole (temporary file + rename); IoError on failure, leaving no
-/// temporary file behind and the previous content of `path`, if any, in place.
+/// The whole content of `path`; IoError("cannot open '<path>'") or ("cannot read '<path>'");
+/// InputError (status 2) for content over max_bytes, refused before it is read (limits.hpp).
+std::string read_text_file(const std::string& path, std::size_t max_bytes = limits::kMaxInputBytes);
+/// The whole content of a stream (standard input); IoError on a read error, InputError past
+/// max_bytes (reading stops there).
+std::string read_stream(std::istream& in, const std::string& name = "standard input",
+                        std::size_t max_bytes = limits::kMaxInputBytes);
+
+/// A file written whole or not at all, streamed: what goes to stream() lands in a temporary file
+/// beside PATH (PATH.tmp.<pid>), and commit() renames it over PATH. Without commit() (an exception
+/// on the way) the destructor removes the temporary file, and PATH keeps its previous content, if
+/// any. IoError if the temporary file cannot be created, or from commit() if writing or renaming
+/// failed (the temporary file is removed then too). A PATH that exists and is neither a regular
+/// file nor a directory (/dev/null, /dev/stdout, a FIFO) is written directly, not replaced. Not
+/// copyable.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  std::ostream& stream() { return out_; }
+  void commit();
+
+ private:
+  std::string path_, temp_;
+  std::ofstream out_;
+  bool committed_ = false;
+  bool direct_ = false;  ///< PATH is a device or pipe, written directly (nothing to rename)
+};
+
+/// Writes `content` to `path` whole (an AtomicFile); IoError on failure, leaving no temporary file
+/// behind and the previous content of `path`, if any, in place.
 void write_file_atomically(const std::string& path, const std::string& content);
 
 }  // namespace g4motion::io

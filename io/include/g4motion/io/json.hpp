@@ -23,7 +23,8 @@ inline constexpr int kMaxJsonDepth = 64;
 
 /// Parses JSON text. A syntax error is InputError("", "<syntax_prefix>: <parser message>"); nesting
 /// deeper than kMaxJsonDepth, or a number outside the range of double, is an InputError at the
-/// pointer of the value being read.
+/// pointer of the value being read; a key that appears twice in one object is an InputError at the
+/// pointer of its second occurrence ("duplicate key").
 Json parse_json(const std::string& text, std::string_view syntax_prefix = "malformed JSON");
 
 /// `key` escaped for use in a JSON pointer (~ → ~0, / → ~1).
