@@ -5,7 +5,7 @@ include(GoogleTest)
 set(_lib_algebra g4motion::algebra Ceres::ceres)
 set(_lib_motion g4motion::motion Ceres::ceres)
 set(_lib_fitting g4motion::fitting)
-set(_lib_io g4motion::io)
+set(_lib_io g4motion::io fmt::fmt)
 set(_lib_experiments g4motion::experiments)
 set(_lib_cli g4motion_cli)
 # The suites whose meaning depends on the run-time kernels run once per G4MOTION_ISA value (on a

@@ -6,7 +6,8 @@
 //
 // Exit status: 0 ok; 1 I/O error; 2 invalid input (the message names the field or argument, or the
 // parameter t where the norm S̄(t)S(t) degenerates). Nothing is printed or written unless every
-// sample succeeds; --csv writes the file whole (temporary file + rename).
+// sample succeeds; the samples are streamed in constant memory (io::write_samples), --csv through
+// a temporary file renamed into place at the end.
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -19,6 +20,7 @@
 
 #include "command.hpp"
 #include "g4motion/io/files.hpp"
+#include "g4motion/io/limits.hpp"
 #include "g4motion/io/samples.hpp"
 
 namespace g4motion::cli {
@@ -33,8 +35,6 @@ constexpr const char* kSampleUsage =
     "  world angular velocity, from exact derivatives. MOTION.json '-' reads standard input.\n"
     "  --json prints a JSON array; --csv FILE writes one row per sample to FILE.\n"
     "exit status: 0 ok, 1 I/O error, 2 invalid input (the message names the field)\n";
-
-constexpr long long kMaxSamples = 10'000'000;
 
 struct UsageError {
   std::string message;
@@ -67,7 +67,8 @@ long long parse_count(const std::string& v) {
   errno = 0;
   const long long n = std::strtoll(v.c_str(), &end, 10);
   if (v.empty() || *end != '\0' || errno == ERANGE) throw UsageError{"--n: '" + v + "' is not an integer"};
-  if (n < 1 || n > kMaxSamples) throw UsageError{"--n: must be between 1 and " + std::to_string(kMaxSamples)};
+  if (n < 1 || n > io::limits::kMaxSamples)
+    throw UsageError{"--n: must be between 1 and " + std::to_string(io::limits::kMaxSamples)};
   return n;
 }
 
@@ -88,6 +89,7 @@ int run_sample(const Args& args, std::ostream& out, std::ostream& err) {
   if (const auto status = cmd.parse(args, out, err)) return *status;
 
   std::vector<double> ts;
+  long long n = 0;
   Vector3<double> point;
   io::MotionFile file;
   const std::string path = paths.empty() ? std::string() : paths.front();
@@ -96,7 +98,9 @@ int run_sample(const Args& args, std::ostream& out, std::ostream& err) {
     if (paths.size() > 1) throw UsageError{"unexpected argument '" + paths[1] + "' (one MOTION.json only)"};
     if (t_list.has_value() == n_text.has_value()) throw UsageError{"give exactly one of --t and --n"};
     if (t_list) ts = parse_list(*t_list, "--t");
-    const long long n = n_text ? parse_count(*n_text) : 0;
+    if (static_cast<long long>(ts.size()) > io::limits::kMaxSamples)
+      throw UsageError{"--t: more than " + std::to_string(io::limits::kMaxSamples) + " parameters"};
+    if (n_text) n = parse_count(*n_text);
     std::optional<Vector3<double>> p;
     if (point_text) {
       const auto v = parse_list(*point_text, "--point");
@@ -112,7 +116,6 @@ int run_sample(const Args& args, std::ostream& out, std::ostream& err) {
     } catch (const io::IoError& e) {
       return cmd.fail(e, err);
     }
-    if (n_text) ts = io::uniform_parameters(file.t0, file.t1, n);
     for (std::size_t i = 0; i < ts.size(); ++i)
       if (ts[i] < file.t0 || ts[i] > file.t1) {
         err << "g4motion sample: --t (item " << i + 1 << "): " << fmt::format("{}", ts[i]) << " is outside the domain ["
@@ -124,30 +127,29 @@ int run_sample(const Args& args, std::ostream& out, std::ostream& err) {
     return cmd.usage_error(e.message, err);
   }
 
-  std::vector<io::MotionSample> samples;
-  samples.reserve(ts.size());
+  // The samples are written as they are computed (constant memory): to the --csv file through a
+  // temporary file that only a complete run renames into place; to standard output only after a
+  // first pass has checked that every sample can be computed.
+  const io::SampleParameters parameters = n_text ? io::SampleParameters::uniform(file.t0, file.t1, n)
+                                                 : io::SampleParameters::list(std::move(ts));
   try {
     const io::AnyMotion motion = io::make_motion(file);
-    for (double t : ts) samples.push_back(io::sample_motion(motion, t, point));
+    if (csv) {
+      io::AtomicFile target(*csv);
+      io::write_samples(target.stream(), io::SampleFormat::csv, motion, parameters, point);
+      target.commit();
+    } else {
+      io::check_samples(motion, parameters, point);
+      io::write_samples(out, json ? io::SampleFormat::json : io::SampleFormat::text, motion, parameters, point);
+    }
+  } catch (const io::IoError& e) {
+    if (!csv) {
+      err << "g4motion sample: cannot write standard output\n";
+      return 1;
+    }
+    return cmd.fail(e, err, "--csv");
   } catch (const io::Error& e) {
     return cmd.fail(e, err, path);
-  }
-
-  if (json) {
-    out << io::samples_json(samples).dump(2) << '\n';
-  } else if (csv) {
-    try {
-      io::write_file_atomically(*csv, io::samples_csv(samples));
-    } catch (const io::IoError& e) {
-      return cmd.fail(e, err, "--csv");
-    }
-  } else {
-    io::write_samples_text(out, samples);
-  }
-  out.flush();
-  if (!out) {
-    err << "g4motion sample: cannot write standard output\n";
-    return 1;
   }
   return 0;
 }

@@ -1,7 +1,7 @@
 // Sampling a motion as `g4motion sample` reports it: at each parameter t the pose S(t) as evaluated,
 // the position and velocity of a body point, the axis and angle of the rotation and the world-frame
 // angular velocity — all from exact derivatives (motion/kinematics.hpp) — and the three output
-// formats (JSON array, CSV rows, text).
+// formats (JSON array, CSV rows, text), written as the samples come, in constant memory.
 #pragma once
 
 #include <ostream>
@@ -22,8 +22,28 @@ struct MotionSample {
   bool axis_defined;  ///< false at the identity rotation (axis printed as (0, 0, 1))
 };
 
-/// n ≥ 1 parameters equally spaced over [t0, t1], both ends exact (n = 1: t0).
+/// The i-th of n ≥ 1 parameters equally spaced over [t0, t1], both ends exact (n = 1: t0).
+double uniform_parameter(double t0, double t1, long long n, long long i);
+/// All n of them.
 std::vector<double> uniform_parameters(double t0, double t1, long long n);
+
+/// The parameters a sampling visits, one at a time (constant memory for n equally spaced ones):
+/// a list, or n equally spaced over [t0, t1] (uniform_parameter).
+class SampleParameters {
+ public:
+  static SampleParameters list(std::vector<double> ts);
+  static SampleParameters uniform(double t0, double t1, long long n);
+  long long size() const { return list_ ? static_cast<long long>(ts_.size()) : n_; }
+  double operator[](long long i) const {
+    return list_ ? ts_[static_cast<std::size_t>(i)] : uniform_parameter(t0_, t1_, n_, i);
+  }
+
+ private:
+  bool list_ = true;
+  std::vector<double> ts_;
+  double t0_ = 0, t1_ = 0;
+  long long n_ = 0;
+};
 
 /// The sample at t of the body point `point`. Throws io::Error (invalid input) with a message that
 /// names t when the motion cannot be evaluated there, its norm S̄(t)S(t) is (close to) zero
@@ -35,12 +55,50 @@ MotionSample sample_motion(const AnyMotion& motion, double t, const Vector3<doub
 /// output convention (no negative zeros).
 MotionSample sample_from_kinematics(const Kinematics<double>& k, double t);
 
-/// The samples as a JSON array of objects {t, pose, position, velocity, axis, axis_defined, angle,
+/// One sample as a JSON object {t, pose, position, velocity, axis, axis_defined, angle,
 /// angular_velocity}.
+Json sample_json(const MotionSample& s);
+/// The samples as a JSON array of sample_json objects.
 Json samples_json(const std::vector<MotionSample>& samples);
 /// The samples as CSV: a header line, then one row per sample, full precision.
 std::string samples_csv(const std::vector<MotionSample>& samples);
 /// The samples as text, 9 significant digits.
 void write_samples_text(std::ostream& out, const std::vector<MotionSample>& samples);
+
+/// The output formats of `g4motion sample`: text (9 digits), a JSON array (the text of
+/// samples_json(...).dump(2)) and CSV (samples_csv).
+enum class SampleFormat { text, json, csv };
+
+/// Writes samples one at a time as they come, in constant memory: the text goes through a buffer
+/// of about 1 MiB to `out`. The output is byte for byte what samples_json(all).dump(2) + "\n",
+/// samples_csv(all) or write_samples_text(all) give. finish() ends it (the JSON array's "]") and
+/// flushes; IoError if `out` failed.
+class SampleWriter {
+ public:
+  SampleWriter(std::ostream& out, SampleFormat format);
+  void write(const MotionSample& s);
+  void finish();
+
+ private:
+  void flush_if_full();
+  std::ostream& out_;
+  SampleFormat format_;
+  std::string buffer_;
+  long long count_ = 0;
+};
+
+/// Checks that every sample can be computed (sample_motion at each parameter), throwing its
+/// io::Error for the first that cannot — to be called before writing to a stream that cannot be
+/// taken back (standard output). Constant memory; threads as write_samples.
+void check_samples(const AnyMotion& motion, const SampleParameters& ts, const Vector3<double>& point,
+                   int threads = 0);
+/// Computes the sample of the body point `point` at each parameter and writes it, as
+/// SampleWriter would, in blocks of 4096 samples computed and formatted on `threads` threads
+/// (0: std::thread::hardware_concurrency(); at most 8) and written in order: memory
+/// independent of the number of parameters (a few blocks in flight). On an io::Error (the first
+/// sample, in order, that cannot be computed) the output written so far stays: write to an
+/// AtomicFile, or call check_samples first.
+void write_samples(std::ostream& out, SampleFormat format, const AnyMotion& motion, const SampleParameters& ts,
+                   const Vector3<double>& point, int threads = 0);
 
 }  // namespace g4motion::io

@@ -1,0 +1,149 @@
+// The streamed sample output (io/samples.hpp): SampleWriter writes, one sample at a time, exactly
+// the text of the whole-vector formatters (JSON as nlohmann dumps the array, CSV, text), also
+// across its buffer's flushes; write_samples into an AtomicFile leaves no file when a sample fails.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "g4motion/io/files.hpp"
+#include "g4motion/io/samples.hpp"
+#include "support/random.hpp"
+
+namespace {
+
+using namespace g4motion;
+using namespace g4motion::io;
+namespace fs = std::filesystem;
+
+// A degree-3 Bézier motion through random unit poses.
+AnyMotion random_motion() {
+  test::Rng rng(7);
+  std::vector<Pose<double>> poses;
+  for (int i = 0; i < 4; ++i) poses.push_back(test::random_pose<double>(rng));
+  return BezierMotion<double>(poses, 0.0, 2.0);
+}
+
+std::string streamed(SampleFormat format, const AnyMotion& m, const SampleParameters& ts) {
+  std::ostringstream out;
+  write_samples(out, format, m, ts, Vector3<double>(0.5, -1, 2));
+  return out.str();
+}
+
+TEST(SampleWriter, StreamsExactlyTheWholeVectorFormats) {
+  const AnyMotion m = random_motion();
+  for (const long long n : {1LL, 2LL, 7LL, 6000LL}) {  // 6000: JSON and CSV cross the 1 MiB buffer
+    const SampleParameters ts = SampleParameters::uniform(0.0, 2.0, n);
+    std::vector<MotionSample> all;
+    for (long long i = 0; i < ts.size(); ++i) all.push_back(sample_motion(m, ts[i], Vector3<double>(0.5, -1, 2)));
+    EXPECT_EQ(streamed(SampleFormat::json, m, ts), samples_json(all).dump(2) + "\n") << n;
+    EXPECT_EQ(streamed(SampleFormat::csv, m, ts), samples_csv(all)) << n;
+    std::ostringstream text;
+    for (const auto& s : all) {
+      // write_samples_text of one sample at a time: the text format has no frame around samples.
+      write_samples_text(text, {s});
+    }
+    EXPECT_EQ(streamed(SampleFormat::text, m, ts), text.str()) << n;
+    if (n == 6000) {
+      EXPECT_GT(samples_json(all).dump(2).size(), std::size_t{4} << 20);
+    }
+  }
+  // The JSON reads back as the samples, every number exactly.
+  const SampleParameters ts = SampleParameters::list({0.0, 0.3, 2.0});
+  const Json back = Json::parse(streamed(SampleFormat::json, m, ts));
+  ASSERT_EQ(back.size(), 3u);
+  EXPECT_EQ(back[1]["t"].get<double>(), 0.3);
+  EXPECT_EQ(back[1]["pose"][4].get<double>(), sample_motion(m, 0.3, Vector3<double>(0.5, -1, 2)).pose[4]);
+}
+
+TEST(SampleWriter, CsvRowsAreFullPrecisionShortestNumbers) {
+  // Each field as fmt's run-time "{}" prints it (the shortest text that reads back as the same
+  // double), against the writer's compiled formatting; extreme magnitudes included.
+  MotionSample s{0.1, Pose<double>(1e-300, -2.5e300, 1.0 / 3.0, -0.0 + 0.0, 123456789.0, 5e-324, 1e16, -7.25),
+                 Vector3<double>(1e21, -1e-7, 0.5), Vector3<double>(2, 3, 4), Vector3<double>(0, 0, 1),
+                 Vector3<double>(-1.7976931348623157e308, 2.2250738585072014e-308, 9.999999999999999e22),
+                 3.141592653589793, false};
+  std::string expected = fmt::format("{}", s.t);
+  for (int i = 0; i < 8; ++i) expected += fmt::format(",{}", s.pose[i]);
+  for (const auto* v : {&s.position, &s.velocity, &s.axis}) expected += fmt::format(",{},{},{}", v->x(), v->y(), v->z());
+  expected += fmt::format(",0,{},{},{},{}\n", s.angle, s.angular_velocity.x(), s.angular_velocity.y(),
+                          s.angular_velocity.z());
+  const std::string csv = samples_csv({s});
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1), expected);
+  // and every field reads back exactly.
+  std::istringstream row(expected);
+  std::string field;
+  std::vector<double> back;
+  while (std::getline(row, field, ',')) back.push_back(std::strtod(field.c_str(), nullptr));
+  ASSERT_EQ(back.size(), 23u);
+  EXPECT_EQ(back[2], -2.5e300);
+  EXPECT_EQ(back[3], 1.0 / 3.0);
+  EXPECT_EQ(back[6], 5e-324);
+  EXPECT_EQ(back[20], -1.7976931348623157e308);
+}
+
+TEST(SampleParameters, UniformIsComputedOneAtATime) {
+  const SampleParameters u = SampleParameters::uniform(-1.0, 3.0, 9);
+  const std::vector<double> all = uniform_parameters(-1.0, 3.0, 9);
+  ASSERT_EQ(u.size(), 9);
+  for (long long i = 0; i < 9; ++i) EXPECT_EQ(u[i], all[static_cast<std::size_t>(i)]);
+  EXPECT_EQ(u[0], -1.0);
+  EXPECT_EQ(u[8], 3.0);
+  EXPECT_EQ(SampleParameters::uniform(-1.0, 3.0, 1)[0], -1.0);
+}
+
+TEST(AtomicFile, WholeOrNothing) {
+  const fs::path dir = fs::temp_directory_path() / ("g4motion_atomic_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "out.csv").string();
+  write_file_atomically(path, "old\n");
+  {
+    AtomicFile f(path);
+    f.stream() << "partial";
+    // No commit: the destructor removes the temporary file, the old content stays.
+  }
+  EXPECT_EQ(read_text_file(path), "old\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
+  // A sample that fails half way (the norm vanishes at t = 1/2) leaves the old content.
+  const AnyMotion degenerate =
+      BezierMotion<double>({Pose<double>(1, 0, 0, 0, 0, 0, 0, 0), Pose<double>(-1, 0, 0, 0, 0, 0, 0, 0)}, 0.0, 1.0);
+  EXPECT_THROW(
+      {
+        AtomicFile f(path);
+        write_samples(f.stream(), SampleFormat::csv, degenerate, SampleParameters::uniform(0, 1, 3),
+                      Vector3<double>::Zero());
+        f.commit();
+      },
+      Error);
+  EXPECT_EQ(read_text_file(path), "old\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
+  EXPECT_THROW(check_samples(degenerate, SampleParameters::uniform(0, 1, 3), Vector3<double>::Zero()), Error);
+  {
+    AtomicFile f(path);
+    f.stream() << "new\n";
+    f.commit();
+  }
+  EXPECT_EQ(read_text_file(path), "new\n");
+  // A device is written into, not replaced by a renamed file (as root, renaming over /dev/null
+  // would replace the device).
+  {
+    AtomicFile f("/dev/null");
+    f.stream() << "discarded\n";
+    f.commit();
+  }
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_FALSE(fs::exists("/dev/null.tmp." + std::to_string(::getpid())));
+  // A directory that does not exist: IoError, nothing created.
+  EXPECT_THROW(AtomicFile((dir / "missing" / "x.csv").string()), IoError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
