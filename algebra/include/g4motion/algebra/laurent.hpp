@@ -808,65 +808,89 @@ class Laurent {
   static constexpr long long kExactPrecisionQword = static_cast<long long>(kExact) << 32;
   static constexpr long long kInlineCapacityQword = 2LL << 32;
 
-  // The minimum (or maximum) of 16 int32 lanes, by butterfly shuffles (in the vector extensions
-  // that GCC 12 and clang 14 share: GCC 12's _mm512_reduce_* and _mm512_min_epi32 read an
-  // undefined vector and trip -Wmaybe-uninitialized).
-  template <bool kMax>
-  __attribute__((target("avx512f"), always_inline)) static int reduce_epi32_avx512(__m512i x) {
+  // The least and the greatest of the 16 int32 lanes of `valuation` selected by `has` (kExact and
+  // -kExact if none is), in one butterfly: the candidates for the least in lanes 0–7 and the
+  // complements of the candidates for the greatest in lanes 8–15 (~v = −1 − v reverses the order
+  // of all ints, without overflow), then minima only. In the vector extensions that GCC 12 and
+  // clang 14 share (GCC 12's _mm512_reduce_* and _mm512_min_epi32 read an undefined vector and
+  // trip -Wmaybe-uninitialized).
+  __attribute__((target("avx512f"), always_inline)) static void least_and_greatest_avx512(__m512i valuation,
+                                                                                           __mmask16 has, int& least,
+                                                                                           int& greatest) {
     typedef int v16si __attribute__((vector_size(64)));
-    v16si v = reinterpret_cast<v16si>(x);
-    const auto step = [&v](const v16si& other) __attribute__((always_inline)) {
-      v = kMax ? (v > other ? v : other) : (v < other ? v : other);
-    };
-    step(__builtin_shufflevector(v, v, 8, 9, 10, 11, 12, 13, 14, 15, 0, 1, 2, 3, 4, 5, 6, 7));
-    step(__builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3, 12, 13, 14, 15, 8, 9, 10, 11));
-    step(__builtin_shufflevector(v, v, 2, 3, 0, 1, 6, 7, 4, 5, 10, 11, 8, 9, 14, 15, 12, 13));
-    step(__builtin_shufflevector(v, v, 1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14));
-    return v[0];
+    const v16si low = reinterpret_cast<v16si>(_mm512_mask_mov_epi32(_mm512_set1_epi32(kExact), has, valuation));
+    const v16si high = reinterpret_cast<v16si>(
+        _mm512_mask_xor_epi32(_mm512_set1_epi32(~-kExact), has, valuation, _mm512_set1_epi32(-1)));
+    // lane i < 8: min(low[i], low[i + 8]); lane i >= 8: min(high[i], high[i − 8])
+    const v16si x = reinterpret_cast<v16si>(
+        _mm512_mask_blend_epi32(0xff00, reinterpret_cast<__m512i>(low), reinterpret_cast<__m512i>(high)));
+    const v16si y = __builtin_shufflevector(low, high, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23);
+    v16si v = x < y ? x : y, w;
+    w = __builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3, 12, 13, 14, 15, 8, 9, 10, 11);
+    v = v < w ? v : w;
+    w = __builtin_shufflevector(v, v, 2, 3, 0, 1, 6, 7, 4, 5, 10, 11, 8, 9, 14, 15, 12, 13);
+    v = v < w ? v : w;
+    w = __builtin_shufflevector(v, v, 1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14);
+    v = v < w ? v : w;
+    least = v[0];
+    greatest = ~v[8];
   }
 
-  // gather_exact_monomials for 16 series of doubles: the 16 records in eight vectors, their fields
-  // sorted out by permutations.
+  // The low 256-bit halves of x and y, or the high ones (block shuffles, in the vector extensions:
+  // GCC 12's _mm512_shuffle_i64x2 reads an undefined vector).
+  __attribute__((target("avx512f"), always_inline)) static __m512i low_halves(__m512i x, __m512i y) {
+    typedef long long v8di __attribute__((vector_size(64)));
+    return reinterpret_cast<__m512i>(
+        __builtin_shufflevector(reinterpret_cast<v8di>(x), reinterpret_cast<v8di>(y), 0, 1, 2, 3, 8, 9, 10, 11));
+  }
+  __attribute__((target("avx512f"), always_inline)) static __m512i high_halves(__m512i x, __m512i y) {
+    typedef long long v8di __attribute__((vector_size(64)));
+    return reinterpret_cast<__m512i>(
+        __builtin_shufflevector(reinterpret_cast<v8di>(x), reinterpret_cast<v8di>(y), 4, 5, 6, 7, 12, 13, 14, 15));
+  }
+
+  // gather_exact_monomials for 16 series of doubles: the 16 records in eight vectors (two records
+  // each), their fields sorted out by permutations — per four records one of the first
+  // coefficients and one of the 16 dwords of size, capacity, valuation and precision, then the
+  // sizes and valuations of all 16 series (the capacities and precisions are checked where they
+  // are, in the four-record vectors).
   __attribute__((target("avx512f"))) static bool gather_exact_monomials_avx512(
       const Laurent* series, int* valuations, double* coefficients, std::uint32_t& present, int& lowest,
       int& highest) {
     static_assert(has_vector_layout());
     const unsigned char* bytes = reinterpret_cast<const unsigned char*>(series);
-    __m512i z[8];
-    for (int j = 0; j < 8; ++j) z[j] = _mm512_loadu_si512(bytes + 64 * j);  // series 2j, 2j + 1
-    // Qwords of series s within z[2q], z[2q + 1]: 4(s − 4q) + field.
-    const __m512i first_and_sizes = _mm512_setr_epi64(0, 4, 8, 12, 2, 6, 10, 14);
-    const __m512i powers = _mm512_setr_epi64(3, 7, 11, 15, 3, 7, 11, 15);
-    __m512i fs[4], vp[4];  // series 4q .. 4q + 3
+    // Within the records of series 4q .. 4q + 3 (vectors z0, z1), series 4q + k starts at dword 8k:
+    // first coefficient at qword 4k, then the dwords size (8k + 4), capacity, valuation, precision.
+    const __m512i firsts = _mm512_setr_epi64(0, 4, 8, 12, 0, 4, 8, 12);
+    const __m512i fields = _mm512_setr_epi32(4, 12, 20, 28, 5, 13, 21, 29, 6, 14, 22, 30, 7, 15, 23, 31);
+    // expected in `fields` order: (any size), capacity 2, (any valuation), precision kExact
+    const __m512i inline_exact = _mm512_setr_epi32(0, 0, 0, 0, 2, 2, 2, 2, 0, 0, 0, 0, kExact, kExact, kExact, kExact);
+    __m512i first[4], meta[4];  // series 4q .. 4q + 3
+    __mmask16 bad = 0;
+    // (each pair loaded where it is used: an array of the eight vectors made GCC 12 also store
+    // them all to the stack, for nothing)
     for (int q = 0; q < 4; ++q) {
-      fs[q] = _mm512_permutex2var_epi64(z[2 * q], first_and_sizes, z[2 * q + 1]);
-      vp[q] = _mm512_permutex2var_epi64(z[2 * q], powers, z[2 * q + 1]);
+      const __m512i z0 = _mm512_loadu_si512(bytes + 128 * q), z1 = _mm512_loadu_si512(bytes + 128 * q + 64);
+      first[q] = _mm512_permutex2var_epi64(z0, firsts, z1);
+      meta[q] = _mm512_permutex2var_epi32(z0, fields, z1);
+      bad |= _mm512_mask_cmpneq_epi32_mask(0xf0f0, meta[q], inline_exact);
     }
-    const __m512i low_halves = _mm512_setr_epi64(0, 1, 2, 3, 8, 9, 10, 11);
-    const __m512i high_halves = _mm512_setr_epi64(4, 5, 6, 7, 12, 13, 14, 15);
-    const __m512i first_lo = _mm512_permutex2var_epi64(fs[0], low_halves, fs[1]);
-    const __m512i first_hi = _mm512_permutex2var_epi64(fs[2], low_halves, fs[3]);
-    const __m512i sc_lo = _mm512_permutex2var_epi64(fs[0], high_halves, fs[1]);
-    const __m512i sc_hi = _mm512_permutex2var_epi64(fs[2], high_halves, fs[3]);
-    const __m512i vp_lo = _mm512_permutex2var_epi64(vp[0], low_halves, vp[1]);
-    const __m512i vp_hi = _mm512_permutex2var_epi64(vp[2], low_halves, vp[3]);
-    const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-    const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
-    const __m512i size = _mm512_permutex2var_epi32(sc_lo, even, sc_hi);
-    const __m512i capacity = _mm512_permutex2var_epi32(sc_lo, odd, sc_hi);
-    const __m512i valuation = _mm512_permutex2var_epi32(vp_lo, even, vp_hi);
-    const __m512i precision = _mm512_permutex2var_epi32(vp_lo, odd, vp_hi);
-    const __mmask16 bad = _mm512_cmpneq_epi32_mask(precision, _mm512_set1_epi32(kExact)) |
-                          _mm512_cmpgt_epu32_mask(size, _mm512_set1_epi32(1)) |
-                          _mm512_cmpneq_epi32_mask(capacity, _mm512_set1_epi32(2));
+    const __m512i first_lo = low_halves(first[0], first[1]);
+    const __m512i first_hi = low_halves(first[2], first[3]);
+    // sizes, then valuations, of series 8h .. 8h + 7
+    const __m512i sizes_valuations = _mm512_setr_epi32(0, 1, 2, 3, 16, 17, 18, 19, 8, 9, 10, 11, 24, 25, 26, 27);
+    const __m512i sv_lo = _mm512_permutex2var_epi32(meta[0], sizes_valuations, meta[1]);
+    const __m512i sv_hi = _mm512_permutex2var_epi32(meta[2], sizes_valuations, meta[3]);
+    const __m512i size = low_halves(sv_lo, sv_hi);
+    const __m512i valuation = high_halves(sv_lo, sv_hi);
+    bad |= _mm512_cmpgt_epu32_mask(size, _mm512_set1_epi32(1));
     const __mmask16 has = _mm512_test_epi32_mask(size, size);
     _mm512_storeu_pd(coefficients, _mm512_maskz_mov_pd(static_cast<__mmask8>(has), _mm512_castsi512_pd(first_lo)));
     _mm512_storeu_pd(coefficients + 8,
                      _mm512_maskz_mov_pd(static_cast<__mmask8>(has >> 8), _mm512_castsi512_pd(first_hi)));
     _mm512_storeu_si512(valuations, _mm512_maskz_mov_epi32(has, valuation));
     present = has;
-    lowest = reduce_epi32_avx512<false>(_mm512_mask_mov_epi32(_mm512_set1_epi32(kExact), has, valuation));
-    highest = reduce_epi32_avx512<true>(_mm512_mask_mov_epi32(_mm512_set1_epi32(-kExact), has, valuation));
+    least_and_greatest_avx512(valuation, has, lowest, highest);
     return bad == 0;
   }
 
@@ -878,23 +902,23 @@ class Laurent {
     const __mmask16 p = static_cast<__mmask16>(present), t = static_cast<__mmask16>(two);
     const __m512i one = _mm512_set1_epi32(1);
     const __m512i size = _mm512_add_epi32(_mm512_maskz_mov_epi32(p, one), _mm512_maskz_mov_epi32(t, one));
-    const __m512i valuation = _mm512_maskz_loadu_epi32(p, valuations);
-    // qword of series s: size | capacity << 32, valuation | precision << 32 (index 16: the constant)
-    const __m512i low_pairs = _mm512_setr_epi32(0, 16, 1, 16, 2, 16, 3, 16, 4, 16, 5, 16, 6, 16, 7, 16);
-    const __m512i high_pairs = _mm512_setr_epi32(8, 16, 9, 16, 10, 16, 11, 16, 12, 16, 13, 16, 14, 16, 15, 16);
-    const __m512i capacity = _mm512_set1_epi32(2), precision = _mm512_set1_epi32(kExact);
-    const __m512i sc[2] = {_mm512_permutex2var_epi32(size, low_pairs, capacity),
-                           _mm512_permutex2var_epi32(size, high_pairs, capacity)};
-    const __m512i vp[2] = {_mm512_permutex2var_epi32(valuation, low_pairs, precision),
-                           _mm512_permutex2var_epi32(valuation, high_pairs, precision)};
-    const __m512i meta_first = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11);
-    const __m512i meta_second = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
+    // (a plain load, masked after: a masked load would not be forwarded the store that has just
+    // written the array)
+    const __m512i valuation = _mm512_and_si512(_mm512_loadu_si512(valuations), _mm512_maskz_set1_epi32(p, -1));
+    // The metadata of series 4r .. 4r + 3, size | capacity << 32 and valuation | precision << 32 for
+    // each: the sizes and valuations by one permutation (the other dwords zeroed), the constant
+    // capacity and precision or-ed in.
+    const __m512i fields = _mm512_setr_epi32(0, 0, 16, 0, 1, 0, 17, 0, 2, 0, 18, 0, 3, 0, 19, 0);
+    const __m512i inline_exact = _mm512_setr_epi32(0, 2, 0, kExact, 0, 2, 0, kExact, 0, 2, 0, kExact, 0, 2, 0, kExact);
     const __m512i first_pair = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11);
     const __m512i second_pair = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
     unsigned char* bytes = reinterpret_cast<unsigned char*>(out);
+#pragma GCC unroll 4
     for (int r = 0; r < 4; ++r) {  // series 4r .. 4r + 3
+      const __m512i meta = _mm512_or_si512(
+          _mm512_maskz_permutex2var_epi32(0x5555, size, _mm512_add_epi32(fields, _mm512_set1_epi32(4 * r)), valuation),
+          inline_exact);
       const __m512i c = _mm512_loadu_si512(terms + 8 * r);
-      const __m512i meta = _mm512_permutex2var_epi64(sc[r / 2], (r % 2) ? meta_second : meta_first, vp[r / 2]);
       _mm512_storeu_si512(bytes + 128 * r, _mm512_permutex2var_epi64(c, first_pair, meta));
       _mm512_storeu_si512(bytes + 128 * r + 64, _mm512_permutex2var_epi64(c, second_pair, meta));
     }

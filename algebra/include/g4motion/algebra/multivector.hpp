@@ -157,15 +157,21 @@ class Multivector {
   __attribute__((always_inline)) static Multivector product_vectorized(const Multivector& a, const Multivector& b)
     requires std::is_same_v<T, double>
   {
-    Multivector r;  // the one object returned (no copy of 16 series on return)
     detail::kernels::MonomialOperand da, db;
     detail::kernels::MonomialProduct out;
-    if (gather_monomial_operand(a, da, isa) && gather_monomial_operand(b, db, isa) && Kernel(da, db, out)) [[likely]] {
-      Scalar::assign_exact_monomial_pairs(std::span<Scalar, kBladeCount>(r.c_), out.valuation.data(),
-                                          out.terms.data(), out.present, out.two, isa);
-    } else {
-      r = product_fallback(a, b);
-    }
+    const bool done = gather_monomial_operand(a, da, isa) && gather_monomial_operand(b, db, isa) && Kernel(da, db, out);
+    // Either prvalue initializes the returned object itself (no copy of 16 series on return); the
+    // result is built only once the operands have been read, so that its fresh series, which the
+    // assignment overwrites whole, need not be stored first.
+    return done ? assigned_product<isa>(out) : product_fallback(a, b);
+  }
+  template <InstructionSet isa>
+  __attribute__((always_inline)) static Multivector assigned_product(const detail::kernels::MonomialProduct& out)
+    requires std::is_same_v<T, double>
+  {
+    Multivector r;
+    Scalar::assign_exact_monomial_pairs(std::span<Scalar, kBladeCount>(r.c_), out.valuation.data(), out.terms.data(),
+                                        out.present, out.two, isa);
     return r;
   }
   // An all-monomial operand in the kernels' form: false if some coefficient is inexact or has
@@ -223,8 +229,10 @@ class Multivector {
       // stack table over the (short) range of powers, then trim into the result. No term dropped.
       if (exact && na > 0 && nb > 0) {
         const long long lo = static_cast<long long>(alo) + blo - 1;
-        const long long span = static_cast<long long>(ahi) + bhi - lo + 1;
-        if (span <= kFastSpan) {
+        const long long hi = static_cast<long long>(ahi) + bhi;
+        const long long span = hi - lo + 1;
+        // (only powers strictly between ±kExact: the table's offsets are ints relative to lo)
+        if (span <= kFastSpan && lo > -static_cast<long long>(Scalar::kExact) && hi < Scalar::kExact) {
           return product_dense(a, b, ia, na, ib, nb, static_cast<int>(lo), static_cast<int>(span));
         }
       }

@@ -131,12 +131,13 @@ inline constexpr std::array<std::uint16_t, 256> kEvenLaneMaskToBlades = [] {
 }();
 
 /// The series of eight result lanes whose coefficients of ε^(lo + p) are acc[p]: each lane trimmed
-/// of its zero ends (a −0 counts as zero). pairs[0] and pairs[1] receive the two lowest terms of
-/// lanes 0–3 and 4–7 interleaved (lane l's at qwords 2l, 2l + 1 mod 8), valuation (64-bit lanes) the
-/// power of the lowest, present and two the lanes with one or more and with two terms. False if a lane would
-/// need more than two terms.
-__attribute__((target("avx512f"), always_inline)) inline bool lane_series_avx512(
-    const __m512d (&acc)[4], int lo, __m512i (&pairs)[2], __m512i& valuation, __mmask8& present, __mmask8& two) {
+/// of its zero ends (a −0 counts as zero). first and second receive each lane's lowest and next
+/// term (+0 where there is none), valuation (64-bit lanes) the power of the lowest, present and two
+/// the lanes with one or more and with two terms. False if a lane would need more than two terms.
+__attribute__((target("avx512f"), always_inline)) inline bool lane_series_avx512(const __m512d (&acc)[4], int lo,
+                                                                             __m512i& first, __m512i& second,
+                                                                             __m512i& valuation, __mmask8& present,
+                                                                             __mmask8& two) {
   __mmask8 nz[4];
   for (int p = 0; p < 4; ++p) nz[p] = _mm512_cmp_pd_mask(acc[p], _mm512_setzero_pd(), _CMP_NEQ_UQ);
   // first[p]: lanes whose lowest non-zero power is lo + p.
@@ -157,9 +158,19 @@ __attribute__((target("avx512f"), always_inline)) inline bool lane_series_avx512
   v = _mm512_mask_add_epi64(v, first2, v, _mm512_set1_epi64(2));
   v = _mm512_mask_add_epi64(v, first3, v, _mm512_set1_epi64(3));
   valuation = v;
-  pairs[0] = _mm512_permutex2var_epi64(_mm512_castpd_si512(c0), _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11), _mm512_castpd_si512(c1));
-  pairs[1] = _mm512_permutex2var_epi64(_mm512_castpd_si512(c0), _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15), _mm512_castpd_si512(c1));
+  first = _mm512_castpd_si512(c0);
+  second = _mm512_castpd_si512(c1);
   return true;
+}
+
+/// The terms of lanes 0–3 (half 0) or 4–7 (half 1) of first and second interleaved: lane l's at
+/// qwords 2l, 2l + 1 mod 8 (the MonomialProduct order when lane l is blade l).
+template <int kHalf>
+__attribute__((target("avx512f"), always_inline)) inline __m512i interleaved_terms_avx512(__m512i first, __m512i second) {
+  return _mm512_permutex2var_epi64(first,
+                                   kHalf == 0 ? _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11)
+                                              : _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15),
+                                   second);
 }
 
 /// out = a b with AVX-512F. Returns false, with `out` unspecified, when the result's powers do not
@@ -190,38 +201,52 @@ G4MOTION_DETAIL_INLINE_DISPATCH __attribute__((target("avx512f"))) inline bool m
     // (relative powers are non-negative, so widening to 64 bits is interleaving with zeros)
     const __m512i b_power = _mm512_permutex2var_epi32(
         b_power_16, _mm512_setr_epi32(0, 16, 3, 16, 5, 16, 6, 16, 9, 16, 10, 16, 12, 16, 15, 16), _mm512_setzero_si512());
+    // a's even lanes likewise, the power plus one (lo's offset): its lane e is broadcast to row e.
+    const __m512d a_coef = _mm512_permutex2var_pd(_mm512_load_pd(a.coef.data()), even_of_16,
+                                                  _mm512_load_pd(a.coef.data() + 8));
+    const __m512i a_power_plus_one = _mm512_add_epi64(
+        _mm512_permutex2var_epi32(a_power, _mm512_setr_epi32(0, 16, 3, 16, 5, 16, 6, 16, 9, 16, 10, 16, 12, 16, 15, 16),
+                                  _mm512_setzero_si512()),
+        _mm512_set1_epi64(1));
     const __m512i lanes = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
-    __m512d acc[4];
-    for (auto& row : acc) row = _mm512_setzero_pd();
+    __m512d acc0 = _mm512_setzero_pd(), acc1 = acc0, acc2 = acc0, acc3 = acc0;
+    // Every left lane, present or not, without a branch: an absent lane's power (kAbsentPower) is
+    // never one of the four rows, so it adds nothing (not even a +0), as if it were skipped. (With
+    // a branch per lane and an array of accumulators, GCC 12 stored all four to the stack on every
+    // lane; named accumulators without a branch stay in registers.)
 #pragma GCC unroll 8
     for (int e = 0; e < 8; ++e) {
       const int i = kEvenBlades[static_cast<std::size_t>(e)];
-      if (((a.present >> i) & 1u) == 0) continue;
       const __m512i lane = _mm512_xor_si512(lanes, _mm512_set1_epi64(e));  // right lane e ^ l
+      const __m512i row = _mm512_set1_epi64(e);
       const __m512d bj = _mm512_maskz_permutexvar_pd(0xff, lane, b_coef);
-      const double ai = a.coef[static_cast<std::size_t>(i)];
-      __m512i power = _mm512_add_epi64(
-          _mm512_maskz_permutexvar_epi64(0xff, lane, b_power),
-          _mm512_set1_epi64(static_cast<long long>(a.power[static_cast<std::size_t>(i)]) - a.lo + 1));
+      const __m512d ai = _mm512_maskz_permutexvar_pd(0xff, row, a_coef);
+      __m512i power = _mm512_add_epi64(_mm512_maskz_permutexvar_epi64(0xff, lane, b_power),
+                                       _mm512_maskz_permutexvar_epi64(0xff, row, a_power_plus_one));
       if (i & 1) {  // e0 in e_i and in e_j for the lanes whose blade has no e0: e0² = ε⁻¹
         power = _mm512_mask_sub_epi64(power, 0x69, power, _mm512_set1_epi64(1));
       }
-      const __m512d t = _mm512_mul_pd(_mm512_mul_pd(_mm512_loadu_pd(kEvenXorSign.data() + 8 * e), _mm512_set1_pd(ai)), bj);
-      for (int p = 0; p < 4; ++p) {
-        acc[p] = _mm512_mask_add_pd(acc[p], _mm512_cmpeq_epi64_mask(power, _mm512_set1_epi64(p)), acc[p], t);
-      }
+      const __m512d t = _mm512_mul_pd(_mm512_mul_pd(_mm512_loadu_pd(kEvenXorSign.data() + 8 * e), ai), bj);
+      acc0 = _mm512_mask_add_pd(acc0, _mm512_cmpeq_epi64_mask(power, _mm512_setzero_si512()), acc0, t);
+      acc1 = _mm512_mask_add_pd(acc1, _mm512_cmpeq_epi64_mask(power, _mm512_set1_epi64(1)), acc1, t);
+      acc2 = _mm512_mask_add_pd(acc2, _mm512_cmpeq_epi64_mask(power, _mm512_set1_epi64(2)), acc2, t);
+      acc3 = _mm512_mask_add_pd(acc3, _mm512_cmpeq_epi64_mask(power, _mm512_set1_epi64(3)), acc3, t);
     }
-    __m512i pairs[2];
+    const __m512d acc[4] = {acc0, acc1, acc2, acc3};
+    __m512i first, second;
     __m512i valuation;
     __mmask8 present, two;
-    if (!lane_series_avx512(acc, lo, pairs, valuation, present, two)) return false;
-    // Lanes to blades (two qwords per blade, four blades per vector): blades 0, 3 | 5, 6 from
-    // lanes 0, 1 | 2, 3 (pairs[0]), blades 9, 10 | 12, 15 from lanes 4, 5 | 6, 7 (pairs[1]).
+    if (!lane_series_avx512(acc, lo, first, second, valuation, present, two)) return false;
+    // Lanes to blades (two qwords per blade, four blades per vector, one permutation each): blades
+    // 0, 3 | 5, 6 | 9, 10 | 12, 15 from lanes 0, 1 | 2, 3 | 4, 5 | 6, 7.
     double* t = out.terms.data();
-    _mm512_store_si512(t, _mm512_maskz_permutexvar_epi64(0xc3, _mm512_setr_epi64(0, 1, 0, 0, 0, 0, 2, 3), pairs[0]));
-    _mm512_store_si512(t + 8, _mm512_maskz_permutexvar_epi64(0x3c, _mm512_setr_epi64(0, 0, 4, 5, 6, 7, 0, 0), pairs[0]));
-    _mm512_store_si512(t + 16, _mm512_maskz_permutexvar_epi64(0x3c, _mm512_setr_epi64(0, 0, 0, 1, 2, 3, 0, 0), pairs[1]));
-    _mm512_store_si512(t + 24, _mm512_maskz_permutexvar_epi64(0xc3, _mm512_setr_epi64(4, 5, 0, 0, 0, 0, 6, 7), pairs[1]));
+    _mm512_store_si512(t, _mm512_maskz_permutex2var_epi64(0xc3, first, _mm512_setr_epi64(0, 8, 0, 0, 0, 0, 1, 9), second));
+    _mm512_store_si512(t + 8,
+                       _mm512_maskz_permutex2var_epi64(0x3c, first, _mm512_setr_epi64(0, 0, 2, 10, 3, 11, 0, 0), second));
+    _mm512_store_si512(t + 16,
+                       _mm512_maskz_permutex2var_epi64(0x3c, first, _mm512_setr_epi64(0, 0, 4, 12, 5, 13, 0, 0), second));
+    _mm512_store_si512(t + 24,
+                       _mm512_maskz_permutex2var_epi64(0xc3, first, _mm512_setr_epi64(6, 14, 0, 0, 0, 0, 7, 15), second));
     // blade k ← the low half of lane 0→0, 3→1, 5→2, 6→3, 9→4, 10→5, 12→6, 15→7
     _mm512_store_si512(out.valuation.data(),
                        _mm512_maskz_permutexvar_epi32(static_cast<__mmask16>(kEvenBladeSet),
@@ -263,18 +288,18 @@ G4MOTION_DETAIL_INLINE_DISPATCH __attribute__((target("avx512f"))) inline bool m
       acc_hi[p] = _mm512_mask_add_pd(acc_hi[p], static_cast<__mmask8>(m >> 8), acc_hi[p], t_hi);
     }
   }
-  __m512i pairs_lo[2], pairs_hi[2];
+  __m512i first_lo, second_lo, first_hi, second_hi;
   __m512i valuation_lo, valuation_hi;
   __mmask8 present_lo, present_hi, two_lo, two_hi;
-  if (!lane_series_avx512(acc_lo, lo, pairs_lo, valuation_lo, present_lo, two_lo) ||
-      !lane_series_avx512(acc_hi, lo, pairs_hi, valuation_hi, present_hi, two_hi)) {
+  if (!lane_series_avx512(acc_lo, lo, first_lo, second_lo, valuation_lo, present_lo, two_lo) ||
+      !lane_series_avx512(acc_hi, lo, first_hi, second_hi, valuation_hi, present_hi, two_hi)) {
     return false;
   }
   double* t = out.terms.data();
-  _mm512_store_si512(t, pairs_lo[0]);
-  _mm512_store_si512(t + 8, pairs_lo[1]);
-  _mm512_store_si512(t + 16, pairs_hi[0]);
-  _mm512_store_si512(t + 24, pairs_hi[1]);
+  _mm512_store_si512(t, interleaved_terms_avx512<0>(first_lo, second_lo));
+  _mm512_store_si512(t + 8, interleaved_terms_avx512<1>(first_lo, second_lo));
+  _mm512_store_si512(t + 16, interleaved_terms_avx512<0>(first_hi, second_hi));
+  _mm512_store_si512(t + 24, interleaved_terms_avx512<1>(first_hi, second_hi));
   const __m512i even_halves = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
   _mm512_store_si512(out.valuation.data(), _mm512_permutex2var_epi32(valuation_lo, even_halves, valuation_hi));
   out.present = static_cast<unsigned>(present_lo) | static_cast<unsigned>(present_hi) << 8;
