@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <Eigen/SVD>
@@ -56,8 +57,13 @@ int minimal_bezier_degree(std::span<const PoseConstraint> c, const BezierOptions
   const double length = c.back().t - c.front().t;
   auto feasible = [&](const PoseConstraint& k, bool free) {
     if (!k.twist || free) return 1;
-    // |Ω| < 2n/(t1 − t0) (eq. (15) needs sin β0 < 1).
-    return static_cast<int>(std::floor(k.twist->angular_velocity.norm() * length / 2.0)) + 1;
+    // |Ω| < 2n/(t1 − t0) (eq. (15) needs sin β0 < 1). Computed in double: a bound beyond the
+    // range of int (a huge |Ω| or domain) is INT_MAX, not an out-of-range conversion.
+    const double w = k.twist->angular_velocity.stableNorm();  // no underflow of 1e-300²
+    if (w == 0.0) return 1;
+    const double degree = std::floor(w * length / 2.0) + 1.0;
+    constexpr int kLargest = std::numeric_limits<int>::max();
+    return degree < static_cast<double>(kLargest) ? static_cast<int>(degree) : kLargest;
   };
   n = std::max(n, feasible(c.front(), options.start_free.has_value()));
   n = std::max(n, feasible(c.back(), options.end_free.has_value()));
@@ -226,12 +232,16 @@ BezierMotion<double> interpolate_bezier(std::span<const PoseConstraint> input,
                  : end_control_pose(k.pose, p, w.velocity, w.angular_velocity, rate, root);
     } catch (const InfeasibleEndError& e) {
       const int need = e.smallest_bezier_degree(L.t0, L.t1);
+      const std::string remedy =
+          need <= kMaxDegree ? "use degree " + std::to_string(need) + " or higher, or the non-unit solution family"
+                             : "no degree up to " + std::to_string(kMaxDegree) +
+                                   " meets it: shorten the parameter domain, lower |Omega|, or use the "
+                                   "non-unit solution family";
       throw ConstraintError(K::infeasible,
                             std::string(far ? "end" : "start") + " angular velocity |Omega| = " +
-                                std::to_string(e.omega_norm()) + " needs |Omega| < 2n/(t1 - t0) = " +
-                                std::to_string(2 * rate) + " (Theorem 5.1, sin beta0 = |Omega|/2n < 1)" +
-                                ": use degree " + std::to_string(need) +
-                                " or higher, or the non-unit solution family",
+                                detail::short_number(e.omega_norm()) + " needs |Omega| < 2n/(t1 - t0) = " +
+                                detail::short_number(2 * rate) + " (Theorem 5.1, sin beta0 = |Omega|/2n < 1)" +
+                                ": " + remedy,
                             index, std::max(need, minimal));
     }
   };
@@ -376,8 +386,8 @@ BSplineMotion<double> interpolate_bspline(std::span<const double> t, std::span<c
     } catch (const InfeasibleEndError& e) {
       throw ConstraintError(K::infeasible,
                             std::string(far ? "end" : "start") + " angular velocity |Omega| = " +
-                                std::to_string(e.omega_norm()) + " needs |Omega| < 2d/(knot interval) = " +
-                                std::to_string(2 * rate) +
+                                detail::short_number(e.omega_norm()) + " needs |Omega| < 2d/(knot interval) = " +
+                                detail::short_number(2 * rate) +
                                 " for this degree-" + std::to_string(d) +
                                 " B-spline (Theorem 5.1); no degree 3.." +
                                 std::to_string(std::min<int>(kMaxDegree, static_cast<int>(n_data) + 1)) +

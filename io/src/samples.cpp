@@ -66,6 +66,10 @@ MotionSample sample_motion(const AnyMotion& motion, double t, const Vector3<doub
 }
 
 MotionSample sample_from_kinematics(const Kinematics<double>& k, double t) {
+  // An overflow (a weight of 1e600, a derivative over a knot span of 1e-323) makes the relative
+  // weight NaN or infinite: that is said as such, not as a degenerate weight of "nan".
+  if (!std::isfinite(k.relative_norm) || !k.pose.is_finite())
+    throw Error(ExitStatus::invalid_input, "the motion overflows or is undefined at t = " + fmt_t(t));
   if (k.degenerate)
     throw Error(ExitStatus::invalid_input,
                 "the weight S~S of the motion is (close to) zero at t = " + fmt_t(t) + " (relative weight " +

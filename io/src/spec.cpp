@@ -5,10 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
+
+#include "g4motion/motion/kinematics.hpp"
 
 namespace g4motion::io {
 
@@ -125,14 +129,17 @@ SolveSpec parse_spec(const Json& j) {
     const Vector3<double> r = read_vector3(require_field(p, "position", ptr), ptr + "/position");
     Vector3<double> a = read_vector3(require_field(p, "axis", ptr), ptr + "/axis");
     const double angle = read_number(require_field(p, "angle", ptr), ptr + "/angle") * unit;
-    const double an = a.norm();
-    if (!std::isfinite(an) || !std::isfinite(angle))
-      throw InputError(ptr + "/axis", "the axis is too large to normalize");
-    if (an == 0.0) {
+    if (!std::isfinite(angle))
+      throw InputError(ptr + "/angle", "the angle is not finite in radians");
+    // Scaled by its largest component first, so that axes of any finite size normalize (the
+    // squares of 1e300 or 1e-300 would overflow or vanish).
+    const double largest = a.cwiseAbs().maxCoeff();
+    if (largest == 0.0) {
       if (angle != 0.0) throw InputError(ptr + "/axis", "a zero axis needs a zero angle");
       a = Vector3<double>(0, 0, 1);
     } else {
-      a /= an;
+      a /= largest;
+      a.normalize();
     }
     c.pose = Pose<double>::from_position_axis_angle(r, a, angle);
     if (!c.pose.is_finite()) throw InputError(ptr, "the pose is not finite in double precision");
@@ -161,13 +168,17 @@ MotionFile solve(const SolveSpec& spec) {
       fitting::BezierOptions opt;
       opt.degree = spec.degree;
       opt.reference_point = spec.reference_point;
-      if (!spec.degree && fitting::minimal_bezier_degree(spec.poses, opt) > kMaxDegree) {
+      const int need = spec.degree ? 0 : fitting::minimal_bezier_degree(spec.poses, opt);
+      if (need > kMaxDegree) {
+        // The degree counts the constraints and, with an end angular velocity, |Ω|(t1 − t0)/2
+        // (Theorem 5.1 needs |Ω| < 2n/(t1 − t0)).
+        const std::string degree = need == std::numeric_limits<int>::max() ? "beyond 2147483646"
+                                                                           : std::to_string(need);
         throw UnmetConstraintError("/poses",
-                         "the constraints need a Bezier motion of degree " +
-                             std::to_string(fitting::minimal_bezier_degree(spec.poses, opt)) +
-                             ", above the maximum " + std::to_string(kMaxDegree) +
-                             "; use \"motion\": \"bspline\" (or fewer constraints / a longer "
-                             "parameter domain)");
+                         "the constraints need a Bezier motion of degree " + degree + ", above the maximum " +
+                             std::to_string(kMaxDegree) +
+                             "; use \"motion\": \"bspline\", fewer constraints, or (for an end angular "
+                             "velocity) a parameter domain over which |Omega| (t1 - t0) / 2 is smaller");
       }
       file = make_motion_file(fitting::interpolate_bezier(spec.poses, opt), spec.reference_point);
     } else {
@@ -208,6 +219,20 @@ MotionFile solve(const SolveSpec& spec) {
     throw UnmetConstraintError("/poses",
                      "the solution overflows double precision (inputs too large, or |Omega| too close "
                      "to 2n/(t1 - t0)); scale the inputs or raise the degree");
+  }
+  // Finite control poses can still overflow where the motion is evaluated (positions near 1e308
+  // over a short domain): the exact kinematics at every constraint must be finite too.
+  const AnyMotion motion = make_motion(file);
+  for (std::size_t i = 0; i < spec.poses.size(); ++i) {
+    const double t = spec.poses[i].t;
+    const Kinematics<double> k =
+        std::visit([&](const auto& m) { return kinematics(m, t, spec.reference_point); }, motion);
+    if (!k.pose.is_finite() || !k.position.allFinite() || !k.velocity.allFinite() ||
+        !k.angular_velocity_world.allFinite() || !std::isfinite(k.relative_norm))
+      throw UnmetConstraintError("/poses/" + std::to_string(i),
+                                 "the solved motion overflows double precision at t = " + std::to_string(t) +
+                                     " (its position, velocity or angular velocity there is beyond double); "
+                                     "scale the inputs");
   }
   for (auto& pose : file.control_poses)
     for (auto& x : pose.coefficients()) x += 0.0;  // write -0 as 0

@@ -33,6 +33,8 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -52,9 +54,12 @@ class InfeasibleEndError : public std::domain_error {
       : std::domain_error(what), omega_norm_(omega_norm), rate_(rate) {}
   double omega_norm() const { return omega_norm_; }
   double rate() const { return rate_; }
-  /// The smallest Bézier degree n with |Ω| < 2n/(t1 − t0).
+  /// The smallest Bézier degree n with |Ω| < 2n/(t1 − t0); INT_MAX when it is beyond the range
+  /// of int (or |Ω|(t1 − t0) overflows).
   int smallest_bezier_degree(double t0, double t1) const {
-    return static_cast<int>(std::floor(omega_norm_ * (t1 - t0) / 2.0)) + 1;
+    const double n = std::floor(omega_norm_ * (t1 - t0) / 2.0) + 1.0;
+    return n < static_cast<double>(std::numeric_limits<int>::max()) ? static_cast<int>(n)
+                                                                     : std::numeric_limits<int>::max();
   }
 
  private:
@@ -96,6 +101,13 @@ using Same = std::type_identity_t<T>;
 
 namespace detail {
 
+/// x in 6 significant digits ("%.6g": 1e-300 stays 1e-300, where std::to_string writes 0.000000).
+inline std::string short_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", x);
+  return text;
+}
+
 template <class T>
 double scalar_value(const T& x) {
   if constexpr (requires { x.a; })
@@ -109,21 +121,23 @@ double scalar_value(const T& x) {
 template <class T>
 void half_angle(const Vector3<T>& omega, const T& rate, EndRoot root, T& sin_beta, T& cos_beta) {
   using std::sqrt;
-  const T norm2 = omega.dot(omega);
-  // s² = |Ω|²/(4m²), computed without a square root so that Jets stay smooth at Ω = 0.
-  const T s2 = norm2 / (T(4) * rate * rate);
   if (!(rate > T(0)))
     throw std::invalid_argument("end construction: the rate n/(t1 - t0) must be positive");
+  // s² = |Ω/(2m)|², computed without a square root so that Jets stay smooth at Ω = 0, and from
+  // Ω/(2m) rather than |Ω|²/(4m²) so that a tiny Ω over a long domain (|Ω| = 1e-300, m = 1e-300)
+  // does not underflow to 0/0.
+  const Vector3<T> half_ratio = (omega / rate) / T(2);
+  const T s2 = half_ratio.dot(half_ratio);
   if (!(s2 < T(1))) {
-    const double on = std::sqrt(scalar_value(norm2));
-    throw InfeasibleEndError("end construction: |Omega| = " + std::to_string(on) +
-                                 " >= 2n/(t1 - t0) = " + std::to_string(2 * scalar_value(rate)) +
+    const double on = std::hypot(scalar_value(omega.x()), scalar_value(omega.y()), scalar_value(omega.z()));
+    throw InfeasibleEndError("end construction: |Omega| = " + short_number(on) + " >= 2n/(t1 - t0) = " +
+                                 short_number(2 * scalar_value(rate)) +
                                  ": sin(beta0) = |Omega|/(2n) >= 1 has no unit solution",
                              on, scalar_value(rate));
   }
   cos_beta = sqrt(T(1) - s2);
   if (root == EndRoot::negative_cos) cos_beta = -cos_beta;
-  sin_beta = norm2 > T(0) ? T(sqrt(norm2)) / (T(2) * rate) : T(0);
+  sin_beta = s2 > T(0) ? T(sqrt(s2)) : T(0);
 }
 
 /// The element X of the closed form with given scalar and εω parts: scalar + (Ω/2m)·b +
@@ -132,9 +146,17 @@ void half_angle(const Vector3<T>& omega, const T& rate, EndRoot root, T& sin_bet
 template <class T>
 Pose<T> x_element(const Vector3<T>& v, const Vector3<T>& omega, const T& rate, const T& scalar,
                   const T& omega_part) {
-  const T h = T(1) / (T(2) * rate);
-  return Pose<T>(scalar, v.x() * h, v.y() * h, v.z() * h, omega.z() * h, -omega.y() * h,
-                 omega.x() * h, omega_part);
+  // Divided, not multiplied by 1/(2m), which overflows for m below about 1e-308.
+  const T m2 = T(2) * rate;
+  return Pose<T>(scalar, v.x() / m2, v.y() / m2, v.z() / m2, omega.z() / m2, -omega.y() / m2,
+                 omega.x() / m2, omega_part);
+}
+
+/// (Ω·v)/(4m²) as (Ω/2m)·(v/2m): m² underflows to 0 for m below about 1e-154 (a domain longer
+/// than 1e154), where the quotients are still ordinary numbers.
+template <class T>
+T omega_dot_v_over_4m2(const Vector3<T>& velocity, const Vector3<T>& angular_velocity, const T& rate) {
+  return ((angular_velocity / rate) / T(2)).dot((velocity / rate) / T(2));
 }
 
 }  // namespace detail
@@ -149,7 +171,7 @@ Pose<T> end_control_pose(const Pose<T>& s0, const Vec3<T>& reference_point,
   T sb, cb;
   detail::half_angle(angular_velocity, rate, root, sb, cb);
   // εω part: (Ω·v)/(4m² cos β0), which makes X̄X = 1 (qa·qd = 0).
-  const T w = angular_velocity.dot(velocity) / (T(4) * rate * rate * cb);
+  const T w = detail::omega_dot_v_over_4m2(velocity, angular_velocity, rate) / cb;
   const Pose<T> x = detail::x_element(velocity, angular_velocity, rate, cb, w);
   const Pose<T> tq = Pose<T>::translation(s0.transform_point(reference_point));
   return s0 * tq.reverse() * x * tq;
@@ -206,7 +228,7 @@ Pose<T> end_control_pose_family(const Pose<T>& s0, const Vec3<T>& reference_poin
 template <class T>
 EndFreeParts<T> scaled_unit_free_parts(const Vector3<T>& velocity,
                                        const Vec3<T>& angular_velocity, const Same<T>& rate) {
-  return {T(1), angular_velocity.dot(velocity) / (T(4) * rate * rate)};
+  return {T(1), detail::omega_dot_v_over_4m2(velocity, angular_velocity, rate)};
 }
 
 /// The free parts of the unit solution with the given root (for comparison with a fit).
@@ -215,7 +237,7 @@ EndFreeParts<T> unit_free_parts(const Vector3<T>& velocity, const Vec3<T>& angul
                                 const Same<T>& rate, EndRoot root = EndRoot::positive_cos) {
   T sb, cb;
   detail::half_angle(angular_velocity, rate, root, sb, cb);
-  return {cb, angular_velocity.dot(velocity) / (T(4) * rate * rate * cb)};
+  return {cb, detail::omega_dot_v_over_4m2(velocity, angular_velocity, rate) / cb};
 }
 
 /// The far end by time reversal: S_{n−1} from S_n, v1, Ω1 is the start construction with
