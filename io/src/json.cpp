@@ -17,60 +17,87 @@ std::string escape_pointer(const std::string& key) {
   return out;
 }
 
-Json parse_json(const std::string& text, std::string_view syntax_prefix) {
-  // Track the JSON pointer of the value being parsed, so that a number that overflows double
-  // (nlohmann reports it while lexing) or too deep a nesting names its field.
+namespace {
+
+// The strictness checks of parse_json as a SAX pass over the text, before the DOM is built: the
+// JSON pointer of the value being read (for errors), the nesting depth, duplicate keys, and
+// numbers beyond double (nlohmann reports those as a parse error of kind out_of_range). A SAX pass
+// keeps this linear: nlohmann's DOM parser with a callback scans the parent container at the end
+// of every object (3.11), which made a spec of 10⁶ poses take minutes.
+class StrictnessCheck : public nlohmann::json_sax<Json> {
+ public:
+  explicit StrictnessCheck(std::string_view syntax_prefix) : syntax_prefix_(syntax_prefix) {}
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+  bool key(string_t& k) override {
+    Frame& object = stack_.back();
+    object.key = k;
+    // nlohmann keeps the last of duplicate keys silently; a reader would then see another
+    // document than its author does.
+    if (!object.keys.insert(k).second)
+      throw InputError(pointer(), "duplicate key \"" + k + "\" (each key may appear once in an object)");
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+    if (dynamic_cast<const Json::out_of_range*>(&e) != nullptr)
+      throw InputError(pointer(), std::string("number out of the range of double: ") + e.what());
+    throw InputError("", std::string(syntax_prefix_) + ": " + e.what());
+  }
+
+ private:
   struct Frame {
     bool array;
-    std::size_t index;
+    std::size_t index = 0;
     std::string key;
-    std::set<std::string> keys;  ///< the keys of the object so far (duplicates are refused)
+    std::set<std::string> keys;  ///< the keys of the object so far
   };
+  std::string pointer() const {
+    std::string p;
+    for (const Frame& f : stack_) p += "/" + (f.array ? std::to_string(f.index) : escape_pointer(f.key));
+    return p;
+  }
+  bool value() {
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
+    return true;
+  }
+  bool open(bool array) {
+    if (static_cast<int>(stack_.size()) >= kMaxJsonDepth)
+      throw InputError(pointer(), "JSON nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
+    stack_.push_back({array, 0, "", {}});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return value();
+  }
+
+  std::string_view syntax_prefix_;
+  std::vector<Frame> stack_;
+};
+
+}  // namespace
+
+Json parse_json(const std::string& text, std::string_view syntax_prefix) {
   if (text.size() > limits::kMaxInputBytes)
     throw InputError("", "the input is " + std::to_string(text.size()) + " bytes, more than the limit of " +
                              std::to_string(limits::kMaxInputBytes >> 20) + " MiB for one input");
-  std::vector<Frame> stack;
-  auto pointer = [&] {
-    std::string p;
-    for (const Frame& f : stack) p += "/" + (f.array ? std::to_string(f.index) : escape_pointer(f.key));
-    return p;
-  };
-  auto value_done = [&] {
-    if (!stack.empty() && stack.back().array) ++stack.back().index;
-  };
+  StrictnessCheck check(syntax_prefix);
+  (void)Json::sax_parse(text, &check);
+  // The text is valid and within the rules: the DOM parser cannot fail now.
   try {
-    return Json::parse(text, [&](int depth, Json::parse_event_t event, Json& parsed) {
-      if (depth > kMaxJsonDepth)
-        throw InputError(pointer(), "JSON nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
-      switch (event) {
-        case Json::parse_event_t::object_start: stack.push_back({false, 0, "", {}}); break;
-        case Json::parse_event_t::array_start: stack.push_back({true, 0, "", {}}); break;
-        case Json::parse_event_t::key:
-          if (!stack.empty() && parsed.is_string()) {
-            Frame& object = stack.back();
-            object.key = parsed.get<std::string>();
-            // nlohmann keeps the last of duplicate keys silently; a reader would then see another
-            // document than its author does.
-            if (!object.keys.insert(object.key).second)
-              throw InputError(pointer(), "duplicate key \"" + object.key +
-                                              "\" (each key may appear once in an object)");
-          }
-          break;
-        case Json::parse_event_t::object_end:
-        case Json::parse_event_t::array_end:
-          if (!stack.empty()) stack.pop_back();
-          value_done();
-          break;
-        case Json::parse_event_t::value: value_done(); break;
-      }
-      return true;
-    });
-  } catch (const Json::parse_error& e) {
-    throw InputError("", std::string(syntax_prefix) + ": " + e.what());
-  } catch (const Json::out_of_range& e) {
-    throw InputError(pointer(), std::string("number out of the range of double: ") + e.what());
+    return Json::parse(text);
   } catch (const Json::exception& e) {
-    throw InputError(pointer(), std::string("invalid JSON: ") + e.what());
+    throw InputError("", std::string("invalid JSON: ") + e.what());
   }
 }
 
