@@ -54,10 +54,22 @@ SampleParameters SampleParameters::uniform(double t0, double t1, long long n) {
   return p;
 }
 
+double reference_norm(const AnyMotion& motion) {
+  return std::visit([](const auto& m) { return static_cast<double>(m.reference_norm()); }, motion);
+}
+
 MotionSample sample_motion(const AnyMotion& motion, double t, const Vector3<double>& point) {
+  return sample_motion(motion, t, point, reference_norm(motion));
+}
+
+MotionSample sample_motion(const AnyMotion& motion, double t, const Vector3<double>& point, double norm_scale) {
   Kinematics<double> k;
   try {
-    k = std::visit([&](const auto& m) { return kinematics(m, t, point); }, motion);
+    k = std::visit(
+        [&](const auto& m) {
+          return kinematics_from_derivatives(t, m.evaluate_with_derivatives(t), point, norm_scale);
+        },
+        motion);
   } catch (const std::exception& e) {
     throw Error(ExitStatus::invalid_input,
                 "the motion cannot be evaluated at t = " + fmt_t(t) + ": " + e.what());
@@ -202,12 +214,12 @@ void write_all(std::ostream& out, const std::string& text) {
 }
 
 // Samples [begin, end) of `ts`, computed and, unless `format` is null, formatted.
-std::string sample_block(const AnyMotion& motion, const SampleParameters& ts, const Vector3<double>& point,
-                         const SampleFormat* format, long long begin, long long end) {
+std::string sample_block(const AnyMotion& motion, double norm_scale, const SampleParameters& ts,
+                         const Vector3<double>& point, const SampleFormat* format, long long begin, long long end) {
   std::string text;
   if (format) text.reserve(static_cast<std::size_t>(end - begin) * (*format == SampleFormat::json ? 3072 : 512));
   for (long long i = begin; i < end; ++i) {
-    const MotionSample s = sample_motion(motion, ts[i], point);
+    const MotionSample s = sample_motion(motion, ts[i], point, norm_scale);
     if (format) append_sample(text, *format, s, i);
   }
   return text;
@@ -225,6 +237,7 @@ void sample_in_blocks(std::ostream* out, const SampleFormat* format, const AnyMo
   const std::size_t workers = threads > 0 ? static_cast<std::size_t>(std::min(threads, 8))
                                           : std::clamp<unsigned>(hardware, 1u, 8u);
   std::deque<std::future<std::string>> in_flight;
+  const double norm_scale = reference_norm(motion);  // O(control poses): once
   const auto take_front = [&] {
     const std::string text = in_flight.front().get();
     in_flight.pop_front();
@@ -233,13 +246,13 @@ void sample_in_blocks(std::ostream* out, const SampleFormat* format, const AnyMo
   for (long long begin = 0; begin < ts.size(); begin += kBlockSamples) {
     const long long end = std::min(ts.size(), begin + kBlockSamples);
     if (workers == 1 || ts.size() <= kBlockSamples) {
-      const std::string text = sample_block(motion, ts, point, format, begin, end);
+      const std::string text = sample_block(motion, norm_scale, ts, point, format, begin, end);
       if (out) write_all(*out, text);
       continue;
     }
     if (in_flight.size() >= 2 * workers) take_front();
-    in_flight.push_back(std::async(std::launch::async, [&motion, &ts, &point, format, begin, end] {
-      return sample_block(motion, ts, point, format, begin, end);
+    in_flight.push_back(std::async(std::launch::async, [&motion, norm_scale, &ts, &point, format, begin, end] {
+      return sample_block(motion, norm_scale, ts, point, format, begin, end);
     }));
   }
   while (!in_flight.empty()) take_front();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include <variant>
 #include <vector>
 
+#include "g4motion/io/samples.hpp"
 #include "g4motion/motion/kinematics.hpp"
 
 namespace g4motion::io {
@@ -19,6 +21,12 @@ namespace g4motion::io {
 Json parse_spec_text(const std::string& text) { return parse_json(text); }
 
 namespace {
+
+std::string fmt_g(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
 
 bool all_finite(const MotionFile& m) {
   for (const auto& p : m.control_poses)
@@ -73,6 +81,63 @@ Body parse_body(const Json& b, const Vector3<double>& reference_point) {
         }
     }
     throw InputError(where, e.what());
+  }
+}
+
+// The solve's promise, checked on the solved motion with its exact kinematics: at every constraint
+// the pose (rotation up to sign, position of the reference point) and, where given, the velocity
+// and angular velocity, each within kSolutionTolerance of the problem's own scale — lengths L =
+// 1 + |reference point| + the largest constrained position; rates W = 1 + the largest |Ω| + 1/h
+// (h the shortest parameter step); speeds V = 1 + the largest |v| + L·W. Finite control poses
+// can still overflow where the motion is evaluated (positions near 1e308 over a short domain),
+// and badly scaled inputs (a velocity of 1e21 against positions of 1) lose the constraints to
+// rounding; both are UnmetConstraintError at the constraint concerned.
+constexpr double kSolutionTolerance = 1e-6;
+
+void check_solution(const SolveSpec& spec, const AnyMotion& motion) {
+  const Vector3<double>& ref = spec.reference_point;
+  double length = 1.0 + ref.norm(), rate = 1.0, speed = 1.0, h = INFINITY;
+  for (std::size_t i = 0; i < spec.poses.size(); ++i) {
+    const auto& c = spec.poses[i];
+    length = std::max(length, 1.0 + ref.norm() + c.pose.transform_point(ref).norm());
+    if (c.twist) {
+      rate = std::max(rate, 1.0 + c.twist->angular_velocity.norm());
+      speed = std::max(speed, 1.0 + c.twist->velocity.norm());
+    }
+    if (i > 0) h = std::min(h, c.t - spec.poses[i - 1].t);
+  }
+  rate += 1.0 / h;
+  speed += length * rate;
+  const auto number = [](double x) { return fmt_g(x); };
+  const double norm_scale = reference_norm(motion);  // O(control poses): once
+  for (std::size_t i = 0; i < spec.poses.size(); ++i) {
+    const auto& c = spec.poses[i];
+    const std::string at = "/poses/" + std::to_string(i);
+    const Kinematics<double> k = std::visit(
+        [&](const auto& m) { return kinematics_from_derivatives(c.t, m.evaluate_with_derivatives(c.t), ref, norm_scale); },
+        motion);
+    if (!k.pose.is_finite() || !k.position.allFinite() || !k.velocity.allFinite() ||
+        !k.angular_velocity_world.allFinite() || !std::isfinite(k.relative_norm))
+      throw UnmetConstraintError(at, "the solved motion overflows double precision at t = " + number(c.t) +
+                                         " (its position, velocity or angular velocity there is beyond "
+                                         "double); scale the inputs");
+    const Quaternion<double> q = k.pose.real_quat(), qc = c.pose.real_quat();
+    const double qn = std::sqrt(dot(q, q)), qcn = std::sqrt(dot(qc, qc));
+    const Eigen::Vector4d a(q.w / qn, q.x / qn, q.y / qn, q.z / qn), b(qc.w / qcn, qc.x / qcn, qc.y / qcn, qc.z / qcn);
+    const double rotation = std::min((a - b).norm(), (a + b).norm());
+    const double position = (k.position - c.pose.transform_point(ref)).norm() / length;
+    double velocity = 0, angular = 0;
+    if (c.twist) {
+      velocity = (k.velocity - c.twist->velocity).norm() / speed;
+      angular = (k.angular_velocity_world - c.twist->angular_velocity).norm() / rate;
+    }
+    const double worst = std::max({rotation, position, velocity, angular});
+    if (!(worst <= kSolutionTolerance))
+      throw UnmetConstraintError(
+          at, "the constraints are too badly scaled for double precision: the solved motion misses this "
+              "constraint by " + number(worst) + " of its scale (rotation " + number(rotation) + ", position " +
+              number(position) + ", velocity " + number(velocity) + ", angular velocity " + number(angular) +
+              "); scale the velocities, the positions or the parameters closer to each other");
   }
 }
 
@@ -220,20 +285,7 @@ MotionFile solve(const SolveSpec& spec) {
                      "the solution overflows double precision (inputs too large, or |Omega| too close "
                      "to 2n/(t1 - t0)); scale the inputs or raise the degree");
   }
-  // Finite control poses can still overflow where the motion is evaluated (positions near 1e308
-  // over a short domain): the exact kinematics at every constraint must be finite too.
-  const AnyMotion motion = make_motion(file);
-  for (std::size_t i = 0; i < spec.poses.size(); ++i) {
-    const double t = spec.poses[i].t;
-    const Kinematics<double> k =
-        std::visit([&](const auto& m) { return kinematics(m, t, spec.reference_point); }, motion);
-    if (!k.pose.is_finite() || !k.position.allFinite() || !k.velocity.allFinite() ||
-        !k.angular_velocity_world.allFinite() || !std::isfinite(k.relative_norm))
-      throw UnmetConstraintError("/poses/" + std::to_string(i),
-                                 "the solved motion overflows double precision at t = " + std::to_string(t) +
-                                     " (its position, velocity or angular velocity there is beyond double); "
-                                     "scale the inputs");
-  }
+  check_solution(spec, make_motion(file));
   for (auto& pose : file.control_poses)
     for (auto& x : pose.coefficients()) x += 0.0;  // write -0 as 0
   return file;

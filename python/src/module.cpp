@@ -376,8 +376,9 @@ py::dict sample(const Bound<M>& b, const py::object& ts_in, const std::optional<
   const Vec3 point = point_in.is_none() ? b.reference_point : vec3(point_in, "point");
   const std::vector<double> ts = sample_parameters(b.motion.t0(), b.motion.t1(), ts_in, n);
   const io::AnyMotion any(b.motion);
+  const double norm_scale = io::reference_norm(any);  // O(control poses): once, not per sample
   return sample_arrays(b.motion.t0(), b.motion.t1(), ts,
-                       [&](double t) { return io::sample_motion(any, t, point); });
+                       [&](double t) { return io::sample_motion(any, t, point, norm_scale); });
 }
 
 /// poses(): S(t) alone at the parameters ts, or at n equally spaced ones (for a Bézier motion by

@@ -50,6 +50,13 @@ class SampleParameters {
 /// (kinematics() flags it degenerate), or a value is not finite.
 MotionSample sample_motion(const AnyMotion& motion, double t, const Vector3<double>& point);
 
+/// The scale of the norm S̄S of a motion (its reference_norm(): the largest S̄_i S_i of its control
+/// poses), which kinematics() compares S̄(t)S(t) with. O(control poses): compute it once for many
+/// samples of one motion.
+double reference_norm(const AnyMotion& motion);
+/// sample_motion with the motion's reference_norm given: O(degree) per sample, not O(control poses).
+MotionSample sample_motion(const AnyMotion& motion, double t, const Vector3<double>& point, double norm_scale);
+
 /// The sample at t from the kinematics of any motion there (kinematics(m, t, point)), with the
 /// checks of sample_motion (io::Error naming t for a degenerate norm or a non-finite value) and its
 /// output convention (no negative zeros).
