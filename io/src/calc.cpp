@@ -228,6 +228,7 @@ class Evaluator {
         MV acc = eval(n.children[0]);
         for (std::size_t k = 1; k < n.children.size(); ++k) {
           const MV x = eval(n.children[k]);
+          check_sum_size(acc, x, n.op_pos[k]);
           acc = guarded(n.op_pos[k], [&] { return n.ops[k] == '+' ? acc + x : acc - x; });
           check_finite(acc, n.op_pos[k]);
         }
@@ -327,7 +328,52 @@ class Evaluator {
     // cannot add up to minutes.
     program_work_ += work;
     if (program_work_ > kMaxProgramWork) {
-      throw CalcEvalError(pos, "the program needs too much work (its products together may take about " +
+      throw CalcEvalError(pos, "the program needs too much work (its operations together may take about " +
+                                   std::to_string(kMaxProgramWork) + " coefficient-limb products)");
+    }
+  }
+
+  // A quotient by a non-monomial series keeps kDivisionTerms terms, each formed from the previous
+  // ones: its coefficients grow to about (kDivisionTerms + 1)·(bits of a + bits of d) bits, and
+  // reducing them costs about kDivisionTerms² (limbs)² per blade of a. Counted against the same
+  // limits as a product (a 37-byte quotient by a 19 000-bit series took seconds before).
+  void check_division_size(const MV& a, const L& d, std::size_t pos) {
+    const Size sa = size_of(a);
+    std::int64_t d_bits = 0, blades = 0;
+    for (const auto& term : d.terms()) d_bits = std::max(d_bits, coefficient_bits(term.second));
+    for (int m = 0; m < kBladeCount; ++m) blades += a[m].terms().empty() ? 0 : 1;
+    const std::int64_t quotient_bits = (kDivisionTerms + 1) * (sa.bits + d_bits);
+    const std::int64_t limbs = 1 + quotient_bits / 64;
+    const std::int64_t work = std::max<std::int64_t>(blades, 1) * kDivisionTerms * kDivisionTerms * limbs * limbs;
+    if (work > kMaxProductWork || quotient_bits > kMaxBits) {
+      throw CalcEvalError(pos, "result too large to compute (a quotient by this series would need about " +
+                                   std::to_string(quotient_bits) + "-bit coefficients; the limits are about " +
+                                   std::to_string(kMaxProductWork) + " coefficient-limb products per operation and " +
+                                   std::to_string(kMaxBits) + "-bit coefficients)");
+    }
+    program_work_ += work;
+    if (program_work_ > kMaxProgramWork) {
+      throw CalcEvalError(pos, "the program needs too much work (its operations together may take about " +
+                                   std::to_string(kMaxProgramWork) + " coefficient-limb products)");
+    }
+  }
+
+  // A sum of rationals reduces each result coefficient by a gcd of numbers as long as both
+  // operands' together: about 4 × (terms) × (limbs of a + limbs of b)² in the units of a product's
+  // work (measured: a sum of an 86 000-bit rational took 1.2 s). Counted against the limit of one
+  // operation and the program's budget like a product.
+  void check_sum_size(const MV& a, const MV& b, std::size_t pos) {
+    const Size sa = size_of(a), sb = size_of(b);
+    const std::int64_t limbs = 2 + (sa.bits + sb.bits) / 64;
+    const std::int64_t work = 4 * std::max<std::int64_t>(std::min(sa.terms, sb.terms), 1) * limbs * limbs;
+    if (work > kMaxProductWork) {
+      throw CalcEvalError(pos, "result too large to compute (a sum of " + std::to_string(sa.bits) + "- and " +
+                                   std::to_string(sb.bits) + "-bit coefficients; the limit is about " +
+                                   std::to_string(kMaxProductWork) + " coefficient-limb products per operation)");
+    }
+    program_work_ += work;
+    if (program_work_ > kMaxProgramWork) {
+      throw CalcEvalError(pos, "the program needs too much work (its operations together may take about " +
                                    std::to_string(kMaxProgramWork) + " coefficient-limb products)");
     }
   }
@@ -387,7 +433,7 @@ class Evaluator {
       const MV inverse = from_scalar(L::monomial(T(1) / c, -k));
       return multiply(a, inverse, pos);
     }
-    check_product_size(a, b, pos);
+    check_division_size(a, d, pos);
     return guarded(pos, [&] {
       MV q;
       for (int m = 0; m < kBladeCount; ++m) {

@@ -145,4 +145,19 @@ TEST(Limits, CalcProgramWork) {
   EXPECT_TRUE(contains(message, "the program needs too much work")) << message;
 }
 
+TEST(Limits, CalcQuotientsBySeriesAndSumsAreCountedLikeProducts) {
+  // A quotient by a non-monomial series with a 19 000-bit coefficient would keep 8 terms of about
+  // 170 000 bits (it took seconds): refused before it is computed, at the '/'.
+  const std::string program = "e0/(1/23020^1300*1^3000 -eps +300* 1)";
+  const std::string message = error_of([&] { (void)evaluate_calc(program); });
+  EXPECT_TRUE(contains(message, "result too large to compute (a quotient")) << message;
+  // A sum of a 69 000-bit rational is bounded like a product (it took 1.2 s; found by fuzzing).
+  const std::string sum = "10^300 - 6.0000000000000000000002000000100000000^700 - 300";
+  EXPECT_TRUE(contains(error_of([&] { (void)evaluate_calc(sum); }), "result too large to compute (a sum"));
+  EXPECT_NO_THROW((void)evaluate_calc("10^300 - 6.000000000002^70 - 300"));
+  // Ordinary quotients by series are untouched.
+  EXPECT_NO_THROW((void)evaluate_calc("e2/(eps^3 + eps^4)"));
+  EXPECT_NO_THROW((void)evaluate_calc("(1 + 10^20*e1)/(1 + 12345678901234567890*eps)"));
+}
+
 }  // namespace
