@@ -41,6 +41,23 @@ option(G4MOTION_INSTALL "Generate the install rules and the CMake package (lib/c
 include(GNUInstallDirs)
 include(cmake/G4motionWarnings.cmake)
 
+# The libFuzzer targets of tests/fuzz/ (scripts/fuzz.sh): clang only. Like G4MOTION_SANITIZE the
+# options are directory-scoped: every target of this tree gets ASan + UBSan and libFuzzer's
+# coverage instrumentation (fuzzer-no-link); tests/fuzz links its fuzz_TARGET executables with
+# -fsanitize=fuzzer (libFuzzer's main).
+option(G4MOTION_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; ASan + UBSan)" OFF)
+if(G4MOTION_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "g4motion: G4MOTION_FUZZ needs clang (libFuzzer), but the C++ compiler is "
+                        "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}; configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++-14 (Debian: clang-14, libclang-rt-14-dev) or "
+                        "use scripts/fuzz.sh")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # ---- dependencies -------------------------------------------------------------------------------
 # Every dependency comes from a Debian package (scripts/install-deps.sh); nothing is downloaded.
 # Each package is looked for only when a part that needs it is built:
@@ -127,4 +144,8 @@ endif()
 if(G4MOTION_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+# The fuzz targets without the test suite (scripts/fuzz.sh); with it, tests/ adds them.
+if(G4MOTION_FUZZ AND NOT G4MOTION_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -34,6 +34,10 @@ foreach(layer algebra motion fitting io experiments cli)
   endif()
 endforeach()
 
+# The fuzz targets' replay tests (tests/fuzz/, label "fuzz"): each target's code run on its whole
+# corpus tests/fuzz/corpus/TARGET with this build's compiler.
+add_subdirectory(fuzz)
+
 # The consumer tests (tests/consumer/, label "consumer"): a small project that uses g4motion the way
 # a user's would, once through the installed package (find_package, after `cmake --install` of this
 # build into a scratch prefix) and once through add_subdirectory of the source tree; each checks its
