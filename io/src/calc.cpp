@@ -324,8 +324,12 @@ class Evaluator {
                                    "-bit coefficients and powers of \xCE\xB5 up to \xC2\xB1" +
                                    std::to_string(kMaxPower) + ")");
     }
-    // The whole program's products share one budget, so that many products each under the limit
-    // cannot add up to minutes.
+    charge(work, pos);
+  }
+
+  // The whole program's operations share one budget, so that many operations each under the
+  // limit of one cannot add up to minutes.
+  void charge(std::int64_t work, std::size_t pos) {
     program_work_ += work;
     if (program_work_ > kMaxProgramWork) {
       throw CalcEvalError(pos, "the program needs too much work (its operations together may take about " +
@@ -351,11 +355,7 @@ class Evaluator {
                                    std::to_string(kMaxProductWork) + " coefficient-limb products per operation and " +
                                    std::to_string(kMaxBits) + "-bit coefficients)");
     }
-    program_work_ += work;
-    if (program_work_ > kMaxProgramWork) {
-      throw CalcEvalError(pos, "the program needs too much work (its operations together may take about " +
-                                   std::to_string(kMaxProgramWork) + " coefficient-limb products)");
-    }
+    charge(work, pos);
   }
 
   // A sum of rationals reduces each result coefficient by a gcd of numbers as long as both
@@ -371,11 +371,7 @@ class Evaluator {
                                    std::to_string(sb.bits) + "-bit coefficients; the limit is about " +
                                    std::to_string(kMaxProductWork) + " coefficient-limb products per operation)");
     }
-    program_work_ += work;
-    if (program_work_ > kMaxProgramWork) {
-      throw CalcEvalError(pos, "the program needs too much work (its operations together may take about " +
-                                   std::to_string(kMaxProgramWork) + " coefficient-limb products)");
-    }
+    charge(work, pos);
   }
 
   MV multiply(const MV& a, const MV& b, std::size_t pos) {
