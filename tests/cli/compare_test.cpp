@@ -190,12 +190,25 @@ TEST_F(CompareCommand, ShardsMergeIntoTheUnshardedRun) {
   EXPECT_FALSE(fs::exists(bad));
   // A run.json with a key given twice is refused, naming it.
   {
-    std::string run_json = read(other / "run.json");
+    const std::string original = read(other / "run.json");
+    std::string run_json = original;
     run_json.insert(1, "\"seed\": 12, ");
     std::ofstream(other / "run.json") << run_json;
     const Result d = run({"--merge", whole.string(), other.string(), "--out", bad.string()});
     EXPECT_EQ(d.status, 2) << d.err;
     EXPECT_NE(d.err.find("/seed: duplicate key"), std::string::npos) << d.err;
+    EXPECT_FALSE(fs::exists(bad));
+    std::ofstream(other / "run.json") << original;
+    ASSERT_EQ(run({"--merge", other.string(), "--out", bad.string()}).status, 0);
+    fs::remove_all(bad);
+  }
+  // A results.csv over the limit of limits::kMaxResultsCsvBytes (1 GiB) is refused before it is
+  // read (a sparse file: nothing is written).
+  {
+    fs::resize_file(other / "results.csv", (std::uintmax_t{1} << 30) + 1);
+    const Result big = run({"--merge", other.string(), "--out", bad.string()});
+    EXPECT_EQ(big.status, 2) << big.err;
+    EXPECT_NE(big.err.find("more than the limit of 1024 MiB"), std::string::npos) << big.err;
     EXPECT_FALSE(fs::exists(bad));
   }
   // A missing directory is an I/O error.
