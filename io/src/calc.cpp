@@ -222,6 +222,11 @@ class Evaluator {
         return name(n);
       case NodeKind::Negate: {
         const MV x = eval(n.children[0]);
+        // Negating a rational re-normalizes it (a gcd of its numerator and denominator: about
+        // (limbs)², measured 0.05 s for 69 000 bits): charged to the program's budget, so that a
+        // chain of minus signs on a huge number cannot add up (found by fuzzing).
+        const Size sx = size_of(x);
+        charge(std::max<std::int64_t>(sx.terms, 1) * (1 + sx.bits / 64) * (1 + sx.bits / 64), n.pos);
         return guarded(n.pos, [&] { return -x; });
       }
       case NodeKind::Sum: {

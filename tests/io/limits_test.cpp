@@ -155,6 +155,11 @@ TEST(Limits, CalcQuotientsBySeriesAndSumsAreCountedLikeProducts) {
   const std::string sum = "10^300 - 6.0000000000000000000002000000100000000^700 - 300";
   EXPECT_TRUE(contains(error_of([&] { (void)evaluate_calc(sum); }), "result too large to compute (a sum"));
   EXPECT_NO_THROW((void)evaluate_calc("10^300 - 6.000000000002^70 - 300"));
+  // Minus signs re-normalize a rational each: a chain of 40 on a 69 000-bit number exceeds the
+  // program's budget (found by fuzzing: each took 40 ms).
+  const std::string minus = "x = 6.0000000000000000000002000000100000000^700; " + std::string(40, '-') + "x";
+  EXPECT_TRUE(contains(error_of([&] { (void)evaluate_calc(minus); }), "the program needs too much work"));
+  EXPECT_NO_THROW((void)evaluate_calc("x = 6.0000000000000000000002000000100000000^700; " + std::string(4, '-') + "x"));
   // Ordinary quotients by series are untouched.
   EXPECT_NO_THROW((void)evaluate_calc("e2/(eps^3 + eps^4)"));
   EXPECT_NO_THROW((void)evaluate_calc("(1 + 10^20*e1)/(1 + 12345678901234567890*eps)"));
