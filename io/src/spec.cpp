@@ -5,13 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "g4motion/io/samples.hpp"
 #include "g4motion/motion/kinematics.hpp"
@@ -21,12 +22,6 @@ namespace g4motion::io {
 Json parse_spec_text(const std::string& text) { return parse_json(text); }
 
 namespace {
-
-std::string fmt_g(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", x);
-  return text;
-}
 
 bool all_finite(const MotionFile& m) {
   for (const auto& p : m.control_poses)
@@ -108,7 +103,7 @@ void check_solution(const SolveSpec& spec, const AnyMotion& motion) {
   }
   rate += 1.0 / h;
   speed += length * rate;
-  const auto number = [](double x) { return fmt_g(x); };
+  const auto number = [](double x) { return fmt::format("{:.3g}", x); };
   const double norm_scale = reference_norm(motion);  // O(control poses): once
   for (std::size_t i = 0; i < spec.poses.size(); ++i) {
     const auto& c = spec.poses[i];

@@ -102,18 +102,20 @@ TEST(ExtremeInputs, AxesOfAnyFiniteSizeAndTinyRatesOverALongDomain) {
 }
 
 TEST(ExtremeInputs, OverflowsAndUnreachableDegreesAreNamed) {
-  // |Ω| = 1 over a domain of 1e300 needs a degree of 5e299: said as such, with what would work.
-  const std::string e = solve_error(R"({"poses": [
+  // |Ω| = 1 over a domain of 1e300 needs a degree of 5e299 (the spec with `degree_field` first).
+  const auto spec = [](const std::string& degree_field) {
+    return R"({)" + degree_field + R"("poses": [
     {"t": 0, "position": [1e300, 0, 0], "axis": [0, 0, 1], "angle": 0, "velocity": [1e300, 0, 0], "angular_velocity": [0, 0, 1]},
-    {"t": 1e300, "position": [-1e300, 1e300, 0], "axis": [0, 0, 1], "angle": 1}]})");
+    {"t": 1e300, "position": [-1e300, 1e300, 0], "axis": [0, 0, 1], "angle": 1}]})";
+  };
+  // Without a degree: said as such, with what would work.
+  const std::string e = solve_error(spec(""));
   EXPECT_NE(e.find("/poses: the constraints need a Bezier motion of degree beyond 2147483646, above the maximum 32"),
             std::string::npos)
       << e;
   EXPECT_NE(e.find("|Omega| (t1 - t0) / 2 is smaller"), std::string::npos) << e;
   // With the degree given, Theorem 5.1's bound is named, in numbers that show it.
-  const std::string d = solve_error(R"({"degree": 4, "poses": [
-    {"t": 0, "position": [1e300, 0, 0], "axis": [0, 0, 1], "angle": 0, "velocity": [1e300, 0, 0], "angular_velocity": [0, 0, 1]},
-    {"t": 1e300, "position": [-1e300, 1e300, 0], "axis": [0, 0, 1], "angle": 1}]})");
+  const std::string d = solve_error(spec(R"("degree": 4, )"));
   EXPECT_NE(d.find("/poses/0/angular_velocity: start angular velocity |Omega| = 1 needs |Omega| < 2n/(t1 - t0) = 8e-300"),
             std::string::npos)
       << d;
