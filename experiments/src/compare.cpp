@@ -28,6 +28,13 @@
 namespace g4motion::experiments {
 
 CompareProblem problem_from_spec(const io::SolveSpec& spec, const std::string& name) {
+  // The matrix, Lie-group and optimal methods take poses and velocities only: a spec with
+  // accelerations would be compared on constraints some methods ignore.
+  for (std::size_t i = 0; i < spec.poses.size(); ++i)
+    if (spec.poses[i].rate)
+      throw io::InputError("/poses/" + std::to_string(i) + "/acceleration",
+                           "compare does not take accelerations (the compared methods meet poses and "
+                           "velocities only); solve this spec with g4motion solve");
   CompareProblem p;
   p.name = name;
   p.problem.poses = spec.poses;

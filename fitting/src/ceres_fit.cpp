@@ -76,6 +76,29 @@ struct EndResidual {
   }
 };
 
+// Residuals of the start accelerations: a and α of S(t) with S(t0) = S0, S'(t0) = m(S1 − S0) and
+// S''(t0) = ahead (S2 − S1) − behind (S1 − S0).
+struct SecondEndResidual {
+  Pose<double> s0, s1;
+  Vector3<double> p, a, alpha;
+  double rate;
+  SecondEndRates second;
+  template <class T>
+  bool operator()(const T* x, T* r) const {
+    const Pose<T> s2(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]);
+    const Pose<T> a0 = s0.cast<T>(), a1 = s1.cast<T>();
+    const Pose<T> ds = (a1 - a0) * T(rate);
+    const Pose<T> dds = (s2 - a1) * T(second.ahead) - (a1 - a0) * T(second.behind);
+    const Vector3<T> acc = point_acceleration(a0, ds, dds, Vector3<T>(p.cast<T>()));
+    const Vector3<T> w = angular_acceleration_world(a0, ds, dds);
+    for (int i = 0; i < 3; ++i) {
+      r[i] = acc[i] - T(a[i]);
+      r[3 + i] = w[i] - T(alpha[i]);
+    }
+    return true;
+  }
+};
+
 }  // namespace
 
 bool PoseManifold::Plus(const double* x, const double* delta, double* out) const {
@@ -125,6 +148,26 @@ EndFitResult fit_end_control_pose(const Pose<double>& s0, const Vector3<double>&
   ceres::Problem problem;
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EndResidual, 6, 8>(
                                new EndResidual{s0, p, v, omega, rate}),
+                           nullptr, x.data());
+  problem.SetManifold(x.data(), new PoseManifold);
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options(100), &problem, &summary);
+  EndFitResult r;
+  r.s1 = Pose<double>(x);
+  r.final_cost = summary.final_cost;
+  r.iterations = static_cast<int>(summary.iterations.size());
+  r.converged = summary.termination_type == ceres::CONVERGENCE;
+  r.brief_report = summary.BriefReport();
+  return r;
+}
+
+EndFitResult fit_second_end_control_pose(const Pose<double>& s0, const Pose<double>& s1, const Vector3<double>& p,
+                                         const Vector3<double>& a, const Vector3<double>& alpha, double rate,
+                                         const SecondEndRates& second, const Pose<double>& initial) {
+  std::array<double, 8> x = initial.normalized().coefficients();
+  ceres::Problem problem;
+  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SecondEndResidual, 6, 8>(
+                               new SecondEndResidual{s0, s1, p, a, alpha, rate, second}),
                            nullptr, x.data());
   problem.SetManifold(x.data(), new PoseManifold);
   ceres::Solver::Summary summary;
@@ -246,6 +289,13 @@ double motion_energy(const BezierMotion<double>& m, const EnergyOptions& options
 
 EnergyFitResult fit_bezier_energy(std::span<const PoseConstraint> constraints,
                                   const BezierOptions& options, const EnergyOptions& energy) {
+  for (std::size_t i = 0; i < constraints.size(); ++i)
+    if (constraints[i].rate)
+      throw ConstraintError(ConstraintError::Kind::unsupported,
+                            "constraint " + std::to_string(i) +
+                                ": the energy fit varies the Theorem 5.1 family only; accelerations are not "
+                                "among its constraints",
+                            i);
   const BezierMotion<double> closed = interpolate_bezier(constraints, options);
   EnergySetup s;
   validate_constraints(constraints);

@@ -38,7 +38,7 @@ class PoseManifold final : public ceres::Manifold {
 };
 
 struct EndFitResult {
-  Pose<double> s1;
+  Pose<double> s1;  ///< the fitted pose (S1, or S2 for fit_second_end_control_pose)
   double final_cost = 0;    ///< ½ Σ residual²
   int iterations = 0;
   bool converged = false;
@@ -51,6 +51,16 @@ EndFitResult fit_end_control_pose(const Pose<double>& s0, const Vector3<double>&
                                   const Vector3<double>& velocity,
                                   const Vector3<double>& angular_velocity, double rate,
                                   const Pose<double>& initial);
+
+/// S2 with S''(t0) = second.ahead (S2 − S1) − second.behind (S1 − S0) and S'(t0) = rate (S1 − S0)
+/// meeting the reference point's acceleration and the world angular acceleration (the residuals
+/// are point_acceleration / angular_acceleration_world of motion/kinematics.hpp, with Jets), by
+/// Levenberg–Marquardt over unit poses (PoseManifold) from `initial`: 6 equations in 6 unknowns,
+/// the independent check of second_end_control_pose (end_construction.hpp) for a unit S0.
+EndFitResult fit_second_end_control_pose(const Pose<double>& s0, const Pose<double>& s1,
+                                         const Vector3<double>& reference_point, const Vector3<double>& acceleration,
+                                         const Vector3<double>& angular_acceleration, double rate,
+                                         const SecondEndRates& second, const Pose<double>& initial);
 
 struct EnergyOptions {
   /// Body points whose accelerations enter the energy (body coordinates); default: the

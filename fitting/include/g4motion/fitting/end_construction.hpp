@@ -270,4 +270,217 @@ Pose<T> world_twist(const Pose<T>& s, const Vec3<T>& reference_point, const Vec3
   return tq.reverse() * x * tq;
 }
 
+
+// ---- past Theorem 5.1: the third control pose from the accelerations ------------------------
+//
+// (papers/mullineux2018/acceleration.md derives all of this and lists the checks.)
+//
+// At a clamped end S''(t0) = ahead·(S2 − S1) − behind·(S1 − S0): for a Bézier motion of degree n
+// on [t0, t1] ahead = behind = n(n − 1)/(t1 − t0)²; for a clamped B-spline see
+// bspline_second_end_rates(). Write S(t) = S0 Z(t) and Z = σ Ẑ with Ẑ unit, Ẑ(t0) = 1 and σ a
+// dual number a + bεω (which scales the point map by a² only, so it changes no kinematics).
+// With W the world twist of the motion (Ŝ' = Ŝ W, world_twist()), Ẑ'' = Ẑ(W² + W'), so
+//   Z'(t0)  = σ1 + W0,                       σ1 = the dual-number part of S0⁻¹ S'(t0),
+//   Z''(t0) = σ2 + 2σ1 W0 + W0² + W0',       σ2 free,
+// where W0' = T̄q (X' + X E − E X) Tq with X = (Ω/2)·b + ½εe0 v, X' = (α/2)·b + ½εe0 a and
+// E = ½εe0 v = Tq' (the reference point moves with velocity v) is the rate of the world twist:
+// the acceleration a of the reference point and the world angular acceleration α fix it, and
+// with it the bivector part of S0⁻¹S2 (6 linear equations in the 8 numbers of S2). The free
+// directions are S0·1 and S0·εω: the dual-number part of Y2 = S0⁻¹S2 (σ2, like the scalar and
+// εω parts of S̄0S1 at first order). With
+//   K = Y + (behind·(Y − 1) + 2σ1W0 + W0² + W0')/ahead,   Y = S0⁻¹S1,
+// Y2 is the bivector part B of K plus any dual number. The default makes Y2 unit (S2 a pose of
+// the same weight as S0, as S1 is): Y2 = s + B + pεω with s = ±√(1 − |B_r|²) (B_r the rotational
+// part of B; + by default) and p = −(B̄B)_εω/(2s). It exists when |B_r| < 1, which a high enough
+// degree always gives (B → 0 as the rates grow); the far end by time reversal (v, Ω) → (−v, −Ω),
+// (a, α) unchanged.
+
+/// The coefficients of the second derivative at a clamped end:
+/// S''(t_end) = ahead·(S2 − S1) − behind·(S1 − S0), with S0 the end control pose, S1 and S2 the
+/// next ones inwards.
+struct SecondEndRates {
+  double ahead;
+  double behind;
+};
+
+/// n(n − 1)/(t1 − t0)² at both ends of a Bézier motion of degree n ≥ 2 (as (n/L)·((n − 1)/L): no
+/// overflow of L² for a tiny domain).
+inline SecondEndRates bezier_second_end_rates(int degree, double t0, double t1) {
+  const double length = t1 - t0;
+  const double r = (static_cast<double>(degree) / length) * (static_cast<double>(degree - 1) / length);
+  return {r, r};
+}
+
+/// The rates at both ends of a clamped B-spline of degree d ≥ 2 with knots u_0..u_M (M + 1 knots,
+/// L + 1 = M − d control poses). From the derivative control points (Piegl & Tiller, eq. (3.8)):
+///   start: ahead = (d−1)/(u_{d+1} − u_2) · d/(u_{d+2} − u_2), behind = (d−1)/(u_{d+1} − u_2) · d/(u_{d+1} − u_1);
+///   end (S0 = P_L, S1 = P_{L−1}, S2 = P_{L−2}): the same on the mirrored knots,
+///   ahead = (d−1)/(u_{M−2} − u_{M−d−1}) · d/(u_{M−2} − u_{M−d−2}),
+///   behind = (d−1)/(u_{M−2} − u_{M−d−1}) · d/(u_{M−1} − u_{M−d−1}).
+struct BSplineSecondEndRates {
+  SecondEndRates start;
+  SecondEndRates end;
+};
+inline BSplineSecondEndRates bspline_second_end_rates(int degree, const std::vector<double>& knots) {
+  if (degree < 2) throw std::invalid_argument("bspline_second_end_rates: the degree must be at least 2");
+  const std::size_t d = static_cast<std::size_t>(degree);
+  if (knots.size() < 2 * d + 2 || knots.size() < d + 4)
+    throw std::invalid_argument("bspline_second_end_rates: too few knots (at least 3 control poses are needed)");
+  const std::size_t m = knots.size() - 1;
+  const double dd = static_cast<double>(degree), d1 = dd - 1;
+  const double ls = d1 / (knots[d + 1] - knots[2]);
+  const double le = d1 / (knots[m - 2] - knots[m - d - 1]);
+  return {{ls * (dd / (knots[d + 2] - knots[2])), ls * (dd / (knots[d + 1] - knots[1]))},
+          {le * (dd / (knots[m - 2] - knots[m - d - 2])), le * (dd / (knots[m - 1] - knots[m - d - 1]))}};
+}
+
+/// |B_r| ≥ 1 (see the comment above): no S2 with S0⁻¹S2 unit exists at these rates. A higher
+/// degree (larger rates) or the non-unit family (second_end_control_pose_family) meets it.
+class InfeasibleSecondEndError : public std::domain_error {
+ public:
+  InfeasibleSecondEndError(const std::string& what, double rotation_norm)
+      : std::domain_error(what), rotation_norm_(rotation_norm) {}
+  /// |B_r|, which must be below 1.
+  double rotation_norm() const { return rotation_norm_; }
+
+ private:
+  double rotation_norm_;
+};
+
+namespace detail {
+
+/// The bivector part (εe01, εe02, εe03, e12, e13, e23) of x.
+template <class T>
+Pose<T> bivector_part(const Pose<T>& x) {
+  return Pose<T>(T(0), x[1], x[2], x[3], x[4], x[5], x[6], T(0));
+}
+
+/// (a + bεω)⁻¹ = 1/a − (b/a²)εω (to leading order, εω·εω = ε).
+template <class T>
+Pseudoscalar<T> inverse(const Pseudoscalar<T>& w) {
+  return {T(1) / w.scalar, -(w.omega / w.scalar) / w.scalar};
+}
+
+/// The rate of the world twist W' = T̄q (X' + X E − E X) Tq (the comment above).
+template <class T>
+Pose<T> world_twist_rate(const Pose<T>& s, const Vector3<T>& reference_point, const Vector3<T>& velocity,
+                         const Vector3<T>& angular_velocity, const Vector3<T>& acceleration,
+                         const Vector3<T>& angular_acceleration) {
+  const Pose<T> x = x_element(velocity, angular_velocity, T(1), T(0), T(0));
+  const Pose<T> dx = x_element(acceleration, angular_acceleration, T(1), T(0), T(0));
+  const Pose<T> e(T(0), velocity.x() / T(2), velocity.y() / T(2), velocity.z() / T(2), T(0), T(0), T(0), T(0));
+  const Pose<T> tq = Pose<T>::translation(s.transform_point(reference_point));
+  return tq.reverse() * (dx + x * e - e * x) * tq;
+}
+
+/// K of the comment above: S0⁻¹S2 is its bivector part plus the free dual number.
+template <class T>
+Pose<T> second_end_k(const Pose<T>& s0, const Pose<T>& s1, const Vector3<T>& reference_point,
+                     const Vector3<T>& velocity, const Vector3<T>& angular_velocity, const Vector3<T>& acceleration,
+                     const Vector3<T>& angular_acceleration, const T& rate, const SecondEndRates& second) {
+  if (!(rate > T(0)) || !(second.ahead > 0) || !(second.behind > 0))
+    throw std::invalid_argument("end construction: the end rates must be positive");
+  const Pseudoscalar<T> n0 = s0.norm();
+  if (!(n0.scalar > T(0))) throw std::invalid_argument("end construction: S0 has zero norm");
+  const Pose<T> y = s0.reverse() * s1 * inverse(n0);
+  const Pose<T> a1 = (y - Pose<T>::identity()) * rate;  // S0⁻¹ S'(t0) = σ1 + W0
+  const Pose<T> sigma1(a1[0], T(0), T(0), T(0), T(0), T(0), T(0), a1[7]);
+  const Pose<T> w0 = world_twist(s0, reference_point, velocity, angular_velocity);
+  const Pose<T> w0_rate =
+      world_twist_rate(s0, reference_point, velocity, angular_velocity, acceleration, angular_acceleration);
+  const Pose<T> z2 = T(2) * (sigma1 * w0) + w0 * w0 + w0_rate;  // Z''(t0) − σ2
+  return y + (z2 + (y - Pose<T>::identity()) * T(second.behind)) / T(second.ahead);
+}
+
+}  // namespace detail
+
+/// The free parts of Y2 = S0⁻¹S2 (its scalar and εω coefficients) of the unit solution with the
+/// given root, from K (second_end_control_pose). Throws InfeasibleSecondEndError when |B_r| ≥ 1.
+template <class T>
+EndFreeParts<T> unit_second_free_parts(const Pose<T>& k, EndRoot root = EndRoot::positive_cos) {
+  using std::sqrt;
+  const Pseudoscalar<T> bb = detail::bivector_part(k).norm();  // B̄B = |B_r|² + (B̄B)_εω εω
+  if (!(bb.scalar < T(1))) {
+    const double r = std::sqrt(detail::scalar_value(bb.scalar));
+    throw InfeasibleSecondEndError(
+        "end construction: the rotational part of S0^-1 S2 has |B_r| = " + detail::short_number(r) +
+            " >= 1 at these rates, so no unit S2 meets the accelerations (a higher degree does)",
+        r);
+  }
+  T scalar = sqrt(T(1) - bb.scalar);
+  if (root == EndRoot::negative_cos) scalar = -scalar;
+  return {scalar, -bb.omega / (T(2) * scalar)};
+}
+
+/// S2 from S0, S1 (S1 meeting v, Ω: Theorem 5.1 or its family), the reference point's
+/// acceleration and the world angular acceleration at t0 (derivatives with respect to the motion
+/// parameter), the first-order rate m (S'(t0) = m(S1 − S0)) and the second-order rates; the unit
+/// member of the family (S0⁻¹S2 unit, its scalar of the sign `root`). Throws
+/// InfeasibleSecondEndError when no unit member exists.
+template <class T>
+Pose<T> second_end_control_pose(const Pose<T>& s0, const Pose<T>& s1, const Vec3<T>& reference_point,
+                                const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
+                                const Vec3<T>& acceleration, const Vec3<T>& angular_acceleration,
+                                const Same<T>& rate, const SecondEndRates& second,
+                                EndRoot root = EndRoot::positive_cos) {
+  const Pose<T> k = detail::second_end_k(s0, s1, Vector3<T>(reference_point), Vector3<T>(velocity),
+                                         Vector3<T>(angular_velocity), Vector3<T>(acceleration),
+                                         Vector3<T>(angular_acceleration), T(rate), second);
+  const EndFreeParts<T> f = unit_second_free_parts(k, root);
+  Pose<T> y2 = detail::bivector_part(k);
+  y2[0] = f.scalar;
+  y2[7] = f.omega;
+  return s0 * y2;
+}
+
+/// The whole family: S2 = S0 (B + free.scalar + free.omega εω), meeting the accelerations for
+/// any rates (S0⁻¹S2 is unit only for unit_second_free_parts()).
+template <class T>
+Pose<T> second_end_control_pose_family(const Pose<T>& s0, const Pose<T>& s1, const Vec3<T>& reference_point,
+                                       const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
+                                       const Vec3<T>& acceleration, const Vec3<T>& angular_acceleration,
+                                       const Same<T>& rate, const SecondEndRates& second,
+                                       const EndFreeParts<T>& free) {
+  Pose<T> y2 = detail::bivector_part(detail::second_end_k(
+      s0, s1, Vector3<T>(reference_point), Vector3<T>(velocity), Vector3<T>(angular_velocity),
+      Vector3<T>(acceleration), Vector3<T>(angular_acceleration), T(rate), second));
+  y2[0] = free.scalar;
+  y2[7] = free.omega;
+  return s0 * y2;
+}
+
+/// The far end by time reversal: S_{n−2} from S_n, S_{n−1} is the start construction with
+/// (v, Ω) → (−v1, −Ω1) and (a, α) unchanged (s(τ) = S(−τ) has s' = −S', s'' = S'').
+template <class T>
+Pose<T> far_second_end_control_pose(const Pose<T>& sn, const Pose<T>& sn1, const Vec3<T>& reference_point,
+                                    const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
+                                    const Vec3<T>& acceleration, const Vec3<T>& angular_acceleration,
+                                    const Same<T>& rate, const SecondEndRates& second,
+                                    EndRoot root = EndRoot::positive_cos) {
+  return second_end_control_pose(sn, sn1, reference_point, Vector3<T>(-velocity), Vector3<T>(-angular_velocity),
+                                 acceleration, angular_acceleration, rate, second, root);
+}
+
+template <class T>
+Pose<T> far_second_end_control_pose_family(const Pose<T>& sn, const Pose<T>& sn1, const Vec3<T>& reference_point,
+                                           const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
+                                           const Vec3<T>& acceleration, const Vec3<T>& angular_acceleration,
+                                           const Same<T>& rate, const SecondEndRates& second,
+                                           const EndFreeParts<T>& free) {
+  return second_end_control_pose_family(sn, sn1, reference_point, Vector3<T>(-velocity),
+                                        Vector3<T>(-angular_velocity), acceleration, angular_acceleration, rate,
+                                        second, free);
+}
+
+/// The world-twist rate as a public function: W' for a motion at pose S whose reference point has
+/// velocity v and acceleration a and whose world angular velocity and acceleration are Ω, α
+/// (S'' = S(W² + W') for unit S). Used for interior acceleration rows.
+template <class T>
+Pose<T> world_twist_rate(const Pose<T>& s, const Vec3<T>& reference_point, const Vec3<T>& velocity,
+                         const Vec3<T>& angular_velocity, const Vec3<T>& acceleration,
+                         const Vec3<T>& angular_acceleration) {
+  return detail::world_twist_rate(s, Vector3<T>(reference_point), Vector3<T>(velocity), Vector3<T>(angular_velocity),
+                                  Vector3<T>(acceleration), Vector3<T>(angular_acceleration));
+}
+
 }  // namespace g4motion::fitting

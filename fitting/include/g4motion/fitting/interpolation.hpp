@@ -3,7 +3,9 @@
 // Bézier: the end control pose pairs come from Theorem 5.1 (end_construction.hpp); the other
 // control poses solve the linear system of the remaining constraints, S(t_k) = P_k (eq. (5)) and,
 // for an interior velocity, S'(t_k) = P_k W_k with W_k the world twist (end_construction.hpp,
-// world_twist). The paper's quartic mid formula S2 = (16Pm − (S0 + 4S1 + 4S3 + S4))/6 (Section 6)
+// world_twist), and for an interior acceleration S''(t_k) = P_k (W_k² + W_k'). An end
+// acceleration fixes S2 (resp. Sn−2) by the construction past Theorem 5.1 (end_construction.hpp,
+// second_end_control_pose; papers/mullineux2018/acceleration.md). The paper's quartic mid formula S2 = (16Pm − (S0 + 4S1 + 4S3 + S4))/6 (Section 6)
 // is the case n = 4 with one pose at t = ½. A degree above the number of constraints leaves free
 // control poses: they minimise Σ|Δ²S_i|² (second differences of the control poses) subject to
 // the constraints.
@@ -42,11 +44,28 @@ struct Twist {
   Vector3<double> angular_velocity = Vector3<double>::Zero();
 };
 
-/// A pose to pass through at parameter t, optionally with its velocities.
+/// Acceleration of the reference point and world angular acceleration, both d²/dt² (resp.
+/// dΩ/dt), at a pose that also has a Twist (end_construction.hpp, second_end_control_pose).
+struct TwistRate {
+  Vector3<double> acceleration = Vector3<double>::Zero();
+  Vector3<double> angular_acceleration = Vector3<double>::Zero();
+  // The copy is out of line (interpolation.cpp): inlined into the copy of a disengaged
+  // std::optional<TwistRate> (a PoseConstraint copied from an initializer list), GCC 12 reports
+  // its Eigen storage as maybe-uninitialized although an empty optional never copies it.
+  TwistRate() = default;
+  TwistRate(const Vector3<double>& linear, const Vector3<double>& angular)
+      : acceleration(linear), angular_acceleration(angular) {}
+  TwistRate(const TwistRate& other);
+  TwistRate& operator=(const TwistRate& other);
+};
+
+/// A pose to pass through at parameter t, optionally with its velocities and, only with them,
+/// its accelerations.
 struct PoseConstraint {
   double t = 0;
   Pose<double> pose;
   std::optional<Twist> twist;
+  std::optional<TwistRate> rate = std::nullopt;
 };
 
 enum class SignRule { as_given, continuous };
@@ -88,6 +107,11 @@ struct InterpolationOptions {
   /// parts of S̄0S1 (resp. S̄nSn−1) are these instead of the unit root; meets any |Ω|.
   std::optional<EndFreeParts<double>> start_free;
   std::optional<EndFreeParts<double>> end_free;
+  /// The family past Theorem 5.1 (end_construction.hpp, second_end_control_pose_family): when
+  /// set, the scalar and εω parts of S0⁻¹S2 (resp. Sn⁻¹Sn−2) at an end with an acceleration; unset:
+  /// the unit solution with the scalar of the sign start_root / end_root.
+  std::optional<EndFreeParts<double>> start_second_free;
+  std::optional<EndFreeParts<double>> end_second_free;
   SignRule sign_rule = SignRule::as_given;
 };
 
@@ -102,13 +126,20 @@ void validate_constraints(std::span<const PoseConstraint> constraints);
 std::vector<PoseConstraint> apply_sign_rule(std::span<const PoseConstraint> constraints,
                                             SignRule rule);
 
-/// The number of control poses the constraints need minus one: (#poses − 1) + #twists.
+/// The number of control poses the constraints need minus one: (#poses − 1) + #twists +
+/// #accelerations (a Bézier motion with velocities and accelerations at both ends: degree ≥ 5).
 int counted_bezier_degree(std::span<const PoseConstraint> constraints);
 
 /// The smallest degree that meets every constraint: counted_bezier_degree() and, at each end
-/// with a twist (unless that end uses the family option), |Ω| < 2n/(t1 − t0).
+/// with a twist (unless that end uses the family option), |Ω| < 2n/(t1 − t0); with an end
+/// acceleration, the smallest degree up to kMaxDegree at which end_accelerations_feasible().
 int minimal_bezier_degree(std::span<const PoseConstraint> constraints,
                           const BezierOptions& options = {});
+
+/// Whether the end constructions (Theorem 5.1 and, with accelerations, the unit S2 and Sn−2 of
+/// end_construction.hpp) exist at degree n for these constraints (validated, sign rule applied).
+bool end_accelerations_feasible(std::span<const PoseConstraint> constraints, int n,
+                                const InterpolationOptions& options);
 
 /// The Bézier motion on [t_first, t_last] through every constraint (see the file comment).
 /// Throws ConstraintError.
@@ -162,6 +193,7 @@ struct BezierLayout {
   Eigen::MatrixXd null_basis;
   std::vector<Pose<double>> rhs;
   bool start_twist = false, end_twist = false;
+  bool start_rate = false, end_rate = false;  ///< S2 / Sn−2 known (end accelerations)
 };
 
 /// The layout for constraints (validated, sign rule applied) at a given degree. Throws
