@@ -34,9 +34,10 @@ void validate_constraints(std::span<const PoseConstraint> c) {
     if (c[i].twist && !(finite3(c[i].twist->velocity) && finite3(c[i].twist->angular_velocity)))
       throw ConstraintError(K::invalid, at(i) + ": velocity is not finite", i);
     if (c[i].rate && !c[i].twist)
-      throw ConstraintError(K::invalid, at(i) + ": an acceleration needs the velocities at the same pose", i);
+      throw ConstraintError(K::invalid, at(i) + ": an acceleration needs the velocities at the same pose", i, 0,
+                            true);
     if (c[i].rate && !(finite3(c[i].rate->acceleration) && finite3(c[i].rate->angular_acceleration)))
-      throw ConstraintError(K::invalid, at(i) + ": acceleration is not finite", i);
+      throw ConstraintError(K::invalid, at(i) + ": acceleration is not finite", i, 0, true);
   }
 }
 
@@ -342,7 +343,7 @@ BezierMotion<double> interpolate_bezier(std::span<const PoseConstraint> input,
                               std::string(far ? "end" : "start") +
                                   " acceleration: the control pose it needs overflows (the accelerations are "
                                   "too large for the numbers)",
-                              far ? c.size() - 1 : 0, minimal);
+                              far ? c.size() - 1 : 0, minimal, true);
       return s2;
     } catch (const InfeasibleSecondEndError& e) {
       int need = 0;
@@ -357,7 +358,7 @@ BezierMotion<double> interpolate_bezier(std::span<const PoseConstraint> input,
                                 "|B_r| < 1 (the rotational part of S0^-1 S2) but it is " +
                                 detail::short_number(e.rotation_norm()) + " at degree " + std::to_string(n) + ": " +
                                 remedy,
-                            far ? c.size() - 1 : 0, std::max(need, minimal));
+                            far ? c.size() - 1 : 0, std::max(need, minimal), true);
     }
   };
   if (L.start_rate) poses[2] = second_pose(false);

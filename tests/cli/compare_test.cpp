@@ -143,11 +143,11 @@ TEST_F(CompareCommand, InvalidInputIsStatus2AndWritesNothing) {
 }
 
 TEST_F(CompareCommand, NoMethodMeetsTheConstraintsIsStatus3) {
-  // An interior velocity pair, and only the B-spline (which refuses it): status 3, nothing written.
+  // An end angular velocity no B-spline on these parameters meets (|Omega| >= 2d/(knot interval)
+  // for every degree its three poses allow), and only the B-spline: status 3, nothing written.
   json s = json::parse(read(spec("example3")));
-  s["poses"][1]["velocity"] = {1, 0, 0};
-  s["poses"][1]["angular_velocity"] = {0, 0, 1};
-  const std::string path = write_file("interior.json", s.dump());
+  s["poses"][0]["angular_velocity"] = {0, 0, 40};
+  const std::string path = write_file("fast_start.json", s.dump());
   const fs::path out = dir_ / "out";
   Result r = run({path, "--methods", "g4_bspline", "--out", out.string()});
   EXPECT_EQ(r.status, 3) << r.err;

@@ -229,20 +229,19 @@ INSTANTIATE_TEST_SUITE_P(Paper, CompareExamples,
                          ::testing::Values("example1", "example2", "example3"));
 
 TEST(CompareRows, AMethodThatCannotIsARowMarkedFailed) {
-  // Example 3 with a velocity pair at its interior pose: the B-spline refuses it (a row marked
-  // failed with the reason); the others still run and meet it.
+  // Example 3 with a start angular velocity that no B-spline on its parameters meets (|Omega| ≥
+  // 2d/(knot interval) for every degree its three poses allow): the B-spline is a row marked failed
+  // with the reason; the others still run and the Bézier motion (of a higher degree) meets it.
   Json spec = spec_of("example3");
-  spec["poses"][1]["velocity"] = {1.0, 0.0, 0.0};
-  spec["poses"][1]["angular_velocity"] = {0.0, 0.5, 0.0};
-  const CompareProblem p = problem_from_spec(io::parse_spec(spec), "interior");
+  spec["poses"][0]["angular_velocity"] = {0.0, 0.0, 40.0};
+  const CompareProblem p = problem_from_spec(io::parse_spec(spec), "fast_start");
   const ProblemResult r = compare_problem(p, fast_methods());
   const MethodRow& bs = row_of(r, "g4_bspline");
   EXPECT_FALSE(bs.ok);
-  EXPECT_NE(bs.reason.find("interior"), std::string::npos) << bs.reason;
+  EXPECT_NE(bs.reason.find("Omega"), std::string::npos) << bs.reason;
   EXPECT_EQ(bs.energy_acc, 0.0);
   EXPECT_TRUE(row_of(r, "g4_bezier").ok);
   EXPECT_TRUE(row_of(r, "g4_bezier").meets_constraints);
-  EXPECT_TRUE(row_of(r, "screw_bezier").meets_constraints);
   EXPECT_TRUE(r.any_succeeded());
   EXPECT_THROW(compare_problem(p, {"nonsense"}), std::invalid_argument);
 }

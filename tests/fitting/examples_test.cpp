@@ -240,9 +240,11 @@ TEST(Interpolation, BSplineThroughPosesWithEndVelocities) {
       }
     }
   }
-  // Interior velocities are refused with a clear message.
+  // Interior accelerations are refused with a clear message (interior velocities are met:
+  // bspline_hermite_test.cpp).
   std::vector<PoseConstraint> c{{0.0, Pose<double>(), Twist{}}, {0.5, Pose<double>(), Twist{}},
                                 {1.0, Pose<double>(), Twist{}}};
+  c[1].rate = TwistRate{};
   try {
     interpolate_bspline(c);
     FAIL();

@@ -10,9 +10,13 @@
 // control poses: they minimise Σ|Δ²S_i|² (second differences of the control poses) subject to
 // the constraints.
 //
-// Clamped B-spline of degree d ≥ 3 through N poses with end velocities: N + 2 control poses, the
-// knots of Piegl & Tiller (The NURBS Book, eq. (9.22)), P1 and P_N by Theorem 5.1 with the
-// B-spline end rates, and the remaining ones by a banded solve (O(N d²) time, O(N d) memory).
+// Clamped B-spline of degree d ≥ 3 through N poses with end velocities, and optionally velocities
+// at any interior pose and accelerations at the ends: one control pose per condition (N + 2 with
+// end velocities only), knots by averaging the parameters repeated once per condition (Piegl &
+// Tiller, The NURBS Book, eq. (9.22) when only the ends have velocities), P1 and P_{last−1} by
+// Theorem 5.1 with the B-spline end rates, P2 and P_{last−2} past it (with end accelerations),
+// and the remaining ones by a banded solve (O(N d²) time, O(N d) memory); see the B-spline
+// section below.
 //
 // Pose signs: S and −S are the same pose but give different motions (conventions.md). The rule
 // SignRule::as_given (default) keeps each pose's sign as it was built, i.e. the sign of
@@ -77,22 +81,31 @@ class ConstraintError : public std::runtime_error {
     invalid,            ///< malformed input (t not increasing, too few poses, non-finite, ...)
     degree_too_small,   ///< fewer control poses than constraints
     infeasible,         ///< |Ω| ≥ 2n/(t1 − t0) at an end for the requested degree
-    unsupported,        ///< e.g. an interior velocity for a B-spline
+    unsupported,        ///< e.g. an interior acceleration for a B-spline
     singular,           ///< the linear system for the interior control poses is singular
   };
   ConstraintError(Kind kind, const std::string& what, std::optional<std::size_t> index = {},
-                  int suggested_degree = 0)
-      : std::runtime_error(what), kind_(kind), index_(index), suggested_degree_(suggested_degree) {}
+                  int suggested_degree = 0, bool about_acceleration = false)
+      : std::runtime_error(what),
+        kind_(kind),
+        index_(index),
+        suggested_degree_(suggested_degree),
+        about_acceleration_(about_acceleration) {}
   Kind kind() const { return kind_; }
   /// The constraint the error is about, if any.
   std::optional<std::size_t> index() const { return index_; }
   /// For degree_too_small and infeasible: the smallest degree that works.
   int suggested_degree() const { return suggested_degree_; }
+  /// Whether the error is about the constraint's accelerations (TwistRate) rather than its pose
+  /// or velocities: e.g. no unit S2 at this degree, or an interior acceleration a B-spline cannot
+  /// take.
+  bool about_acceleration() const { return about_acceleration_; }
 
  private:
   Kind kind_;
   std::optional<std::size_t> index_;
   int suggested_degree_;
+  bool about_acceleration_;
 };
 
 /// What the Bézier and the B-spline interpolation both take (BezierOptions, BSplineOptions).
@@ -152,15 +165,53 @@ Pose<double> quartic_mid_control_pose(const Pose<double>& s0, const Pose<double>
                                       const Pose<double>& s4);
 
 // ---- clamped B-spline interpolation ---------------------------------------------------------
+//
+// The clamped B-spline of degree d ≥ 3 through N poses P_k at t_0 < ... < t_{N−1}, with the
+// velocities (Twist) at the first and last poses, optionally a velocity at any interior pose and
+// optionally the accelerations (TwistRate) at the first and/or last pose. Each is one condition
+// on S: S(t_k) = P_k (eq. (5)); S'(t_k) = P_k W_k with W_k = world_twist(P_k, reference point,
+// v_k, Ω_k) (end_construction.hpp; linear in the control poses, as in bezier_layout); at an end,
+// S'' from the accelerations. There are as many control poses as conditions, M = N + (number of
+// twists) + (number of accelerations).
+//
+// Knots: the averaging of Piegl & Tiller (The NURBS Book, eq. (9.8)) applied to the list
+// L_0 ≤ ... ≤ L_{M−1} in which each t_k is repeated once per condition at k (pose, velocity,
+// acceleration): d + 1 copies of t_0 and of t_{N−1} and the M − d − 1 interior knots
+// u_{j+d} = (L_j + ... + L_{j+d−1})/d, j = 1..M−d−1. With velocities at the two ends only
+// (L = t_0, t_0, t_1, ..., t_{N−1}, t_{N−1}) this is exactly eq. (9.22); with a derivative at every
+// point it is an alternative, for any d, to the knots their §9.2.4 gives for d = 2 and 3. Each interior knot is a mean of d consecutive entries of L, and no value occurs more
+// than 3 ≤ d times in L, so the knots increase strictly inside the domain and every condition i
+// lies strictly inside the support (u_i, u_{i+d+1}) of the i-th B-spline (the Schoenberg–Whitney
+// condition with multiplicities, which makes the Hermite collocation matrix non-singular: de Boor,
+// A Practical Guide to Splines, XIII). The solver checks it in floating point and throws
+// ConstraintError(singular) where rounding of nearly equal parameters breaks it.
+//
+// Ends: P0 = the first pose, P1 by Theorem 5.1 (end_construction.hpp) at the first-order rate
+// bspline_end_rates(), and with an acceleration P2 = second_end_control_pose(P0, P1, ...) at the
+// second-order rates bspline_second_end_rates(); the far end mirrored (far_end_control_pose,
+// far_second_end_control_pose). The remaining M − (2 or 3) − (2 or 3) control poses solve the
+// banded system of the interior conditions (bandwidths ≤ d; O(N d²) time, O(N d) memory, never
+// dense): without interior velocities the collocation matrix is totally positive and is solved
+// without pivoting (as before: the results are those of eq. (9.22) bit for bit); with derivative
+// rows it is not, and a banded LU with partial pivoting (as LAPACK's dgbsv: kl extra
+// super-diagonals of fill) solves it, each derivative row scaled to entries of at most 1.
 
-/// Options of interpolate_bspline(): degree d ≥ 3; `degree` unset: the smallest d ≥ 3 for which
-/// both ends are feasible.
+/// Options of interpolate_bspline(): degree d ≥ 3; `degree` unset: the smallest d ≥ 3 (up to
+/// min(kMaxDegree, M − 1)) for which both ends, with their accelerations, are feasible.
 struct BSplineOptions : InterpolationOptions {};
 
 /// The knots for N data parameters t_0 < ... < t_{N−1} with end derivatives (Piegl & Tiller,
 /// eq. (9.22)): d + 1 copies of t_0 and of t_{N−1}, and interior knots
-/// u_{j+d+1} = (t_j + ... + t_{j+d−1})/d, j = 0..N−d. Needs N ≥ d − 1.
+/// u_{j+d+1} = (t_j + ... + t_{j+d−1})/d, j = 0..N−d. Needs N ≥ d − 1. (The overload below with
+/// conditions {2, 1, ..., 1, 2}.)
 std::vector<double> bspline_interpolation_knots(std::span<const double> t, int degree);
+
+/// The knots for conditions[k] ∈ {1, 2, 3} conditions at t_k (its pose; and its velocity; and
+/// its acceleration), see the section comment: eq. (9.8) averaging of the list with t_k repeated
+/// conditions[k] times, M = Σ conditions[k] control poses, M + d + 1 knots. Throws
+/// ConstraintError(invalid) for sizes that differ, a count outside 1..3, N < 2 or M < d + 1.
+std::vector<double> bspline_interpolation_knots(std::span<const double> t, std::span<const int> conditions,
+                                                int degree);
 
 /// The clamped B-spline of degree d through the poses at the parameters with the end twists:
 /// N + 2 control poses; P1 and P_N by Theorem 5.1 with bspline_end_rates(); the interior ones by
@@ -170,9 +221,15 @@ BSplineMotion<double> interpolate_bspline(std::span<const double> t, std::span<c
                                           const Twist& start, const Twist& end,
                                           const BSplineOptions& options = {});
 
-/// The same from constraints: the first and last must carry twists; an interior twist is refused
-/// (ConstraintError::Kind::unsupported) — a B-spline's interior derivative would need extra
-/// knots; use a Bézier motion, which meets interior velocities exactly.
+/// The same from constraints (see the section comment): the first and last must carry twists
+/// (else ConstraintError::Kind::unsupported at that end); any interior pose may carry one; the
+/// first and last may carry accelerations (TwistRate). Throws ConstraintError: unsupported for an
+/// acceleration at an interior pose (only the ends take accelerations); invalid for an
+/// acceleration without a twist or not finite; degree_too_small when there are fewer than d + 1
+/// conditions for an explicit degree; infeasible when Theorem 5.1 or the second-order end
+/// construction has no unit solution at this degree (InfeasibleEndError /
+/// InfeasibleSecondEndError; index: that end); singular when the interior system cannot be solved
+/// in double precision.
 BSplineMotion<double> interpolate_bspline(std::span<const PoseConstraint> constraints,
                                           const BSplineOptions& options = {});
 
