@@ -1,8 +1,8 @@
 // g4motion sample MOTION.json (--t t1,t2,... | --n N) [--point x,y,z] [--json | --csv FILE]:
 // evaluates a motion file (io/motion_file.hpp) at parameters and reports, for each, t, the pose S(t)
-// as evaluated, the position and velocity of the reference point (or of --point, in body
-// coordinates), the axis and angle of the rotation and the world-frame angular velocity — all from
-// exact derivatives (io/samples.hpp).
+// as evaluated, the position, velocity and acceleration of the reference point (or of --point, in
+// body coordinates), the axis and angle of the rotation and the world-frame angular velocity and
+// angular acceleration — all from exact derivatives (io/samples.hpp).
 //
 // Exit status: 0 ok; 1 I/O error; 2 invalid input (the message names the field or argument, or the
 // parameter t where the norm S̄(t)S(t) degenerates). Nothing is printed or written unless every
@@ -30,9 +30,10 @@ namespace {
 constexpr const char* kSampleUsage =
     "usage: g4motion sample MOTION.json (--t t1,t2,... | --n N) [--point x,y,z] [--json | --csv FILE]\n"
     "  Evaluate a motion file at the parameters --t, or at N equally spaced parameters over its\n"
-    "  domain (--n), and print t, pose (8 coefficients 1, εe01, εe02, εe03, e12, e13, e23, εω), position\n"
-    "  and velocity of the reference point (or of --point, body coordinates), axis, angle and the\n"
-    "  world angular velocity, from exact derivatives. MOTION.json '-' reads standard input.\n"
+    "  domain (--n), and print t, pose (8 coefficients 1, εe01, εe02, εe03, e12, e13, e23, εω), position,\n"
+    "  velocity and acceleration of the reference point (or of --point, body coordinates), axis, angle,\n"
+    "  and the world angular velocity and angular acceleration, from exact derivatives (per unit\n"
+    "  parameter and per unit parameter squared). MOTION.json '-' reads standard input.\n"
     "  --json prints a JSON array; --csv FILE writes one row per sample to FILE.\n"
     "exit status: 0 ok, 1 I/O error, 2 invalid input (the message names the field)\n";
 

@@ -1,5 +1,6 @@
-// g4motion solve SPEC.json [-o MOTION.json]: a motion from pose and velocity constraints
-// (Mullineux, Cripps & Cross 2018, Theorem 5.1 and Section 6). The spec format is in
+// g4motion solve SPEC.json [-o MOTION.json]: a motion from pose, velocity and acceleration
+// constraints (Mullineux, Cripps & Cross 2018, Theorem 5.1 and Section 6; the accelerations past
+// it, fitting/end_construction.hpp). The spec format is in
 // io/spec.hpp, the output format in io/motion_file.hpp (what `g4motion sample` reads).
 //
 // Exit status: 0 success; 1 I/O error; 2 invalid input (message names the field by JSON
@@ -20,7 +21,7 @@ namespace {
 constexpr const char* kSolveUsage =
     "usage: g4motion solve SPEC.json [-o MOTION.json]\n"
     "  Build a Bezier or clamped B-spline motion through the poses of SPEC.json meeting its\n"
-    "  velocity constraints (Theorem 5.1 at the ends). SPEC '-' reads standard input.\n"
+    "  velocity and acceleration constraints (Theorem 5.1 at the ends). SPEC '-' reads standard input.\n"
     "  Without -o the motion file goes to standard output.\n"
     "exit status: 0 ok, 1 I/O error, 2 invalid input, 3 constraints cannot be met as asked\n";
 

@@ -98,9 +98,12 @@ MotionSample sample_from_kinematics(const Kinematics<double>& k, double t) {
                  unsigned_zero(k.axis_angle.axis),
                  unsigned_zero(k.angular_velocity_world),
                  k.axis_angle.angle + 0.0,
-                 k.axis_angle.axis_defined};
+                 k.axis_angle.axis_defined,
+                 unsigned_zero(k.acceleration),
+                 unsigned_zero(k.angular_acceleration_world)};
   if (!s.pose.is_finite() || !finite(s.position) || !finite(s.velocity) || !finite(s.axis) ||
-      !finite(s.angular_velocity) || !std::isfinite(s.angle))
+      !finite(s.angular_velocity) || !std::isfinite(s.angle) || !finite(s.acceleration) ||
+      !finite(s.angular_acceleration))
     throw Error(ExitStatus::invalid_input, "the motion overflows or is undefined at t = " + fmt_t(t));
   return s;
 }
@@ -115,7 +118,9 @@ Json sample_json(const MotionSample& s) {
           {"axis", vec(s.axis)},
           {"axis_defined", s.axis_defined},
           {"angle", s.angle},
-          {"angular_velocity", vec(s.angular_velocity)}};
+          {"angular_velocity", vec(s.angular_velocity)},
+          {"acceleration", vec(s.acceleration)},
+          {"angular_acceleration", vec(s.angular_acceleration)}};
 }
 
 Json samples_json(const std::vector<MotionSample>& samples) {
@@ -129,12 +134,18 @@ namespace {
 constexpr const char* kCsvHeader =
     "t,pose_1,pose_εe01,pose_εe02,pose_εe03,pose_e12,pose_e13,pose_e23,pose_εω,"
     "position_x,position_y,position_z,velocity_x,velocity_y,velocity_z,"
-    "axis_x,axis_y,axis_z,axis_defined,angle,angular_velocity_x,angular_velocity_y,angular_velocity_z\n";
+    "axis_x,axis_y,axis_z,axis_defined,angle,angular_velocity_x,angular_velocity_y,angular_velocity_z,"
+    "acceleration_x,acceleration_y,acceleration_z,"
+    "angular_acceleration_x,angular_acceleration_y,angular_acceleration_z\n";
+// The fields of a row (those of the header): t, 8 pose coefficients, position, velocity, axis,
+// axis_defined, angle, angular velocity, acceleration, angular acceleration.
+constexpr std::size_t kCsvFields = 1 + 8 + 3 * 3 + 2 + 3 + 3 + 3;
+static_assert(kCsvFields == 29);
 
 // One CSV row: every number in the shortest text that reads back as the same double (fmt's "{}",
 // compiled; formatted into a stack buffer, then appended at once).
 void append_csv_row(std::string& text, const MotionSample& s) {
-  char row[23 * 32];  // 23 fields of at most 24 characters and a separator each
+  char row[kCsvFields * 32];  // kCsvFields fields of at most 24 characters and a separator each
   char* p = row;
   const auto number = [&](double x) {
     p = fmt::format_to(p, FMT_COMPILE("{}"), x);
@@ -150,9 +161,11 @@ void append_csv_row(std::string& text, const MotionSample& s) {
   *p++ = s.axis_defined ? '1' : '0';
   *p++ = ',';
   number(s.angle);
-  number(s.angular_velocity.x());
-  number(s.angular_velocity.y());
-  number(s.angular_velocity.z());
+  for (const auto* v : {&s.angular_velocity, &s.acceleration, &s.angular_acceleration}) {
+    number(v->x());
+    number(v->y());
+    number(v->z());
+  }
   p[-1] = '\n';
   text.append(row, static_cast<std::size_t>(p - row));
 }
@@ -172,6 +185,10 @@ void append_text(std::string& text, const MotionSample& s) {
   fmt::format_to(out, "\n  angle            {:.9g}", s.angle);
   text += "\n  angular_velocity ";
   v3(s.angular_velocity);
+  text += "\n  acceleration     ";
+  v3(s.acceleration);
+  text += "\n  angular_acceleration ";
+  v3(s.angular_acceleration);
   text += '\n';
 }
 
@@ -217,7 +234,7 @@ void write_all(std::ostream& out, const std::string& text) {
 std::string sample_block(const AnyMotion& motion, double norm_scale, const SampleParameters& ts,
                          const Vector3<double>& point, const SampleFormat* format, long long begin, long long end) {
   std::string text;
-  if (format) text.reserve(static_cast<std::size_t>(end - begin) * (*format == SampleFormat::json ? 3072 : 512));
+  if (format) text.reserve(static_cast<std::size_t>(end - begin) * (*format == SampleFormat::json ? 4096 : 768));
   for (long long i = begin; i < end; ++i) {
     const MotionSample s = sample_motion(motion, ts[i], point, norm_scale);
     if (format) append_sample(text, *format, s, i);

@@ -37,6 +37,14 @@ std::string pointer_of(const fitting::ConstraintError& e, const char* field) {
   return "/poses/" + std::to_string(*e.index()) + (field[0] ? std::string("/") + field : "");
 }
 
+bool has_rates(const SolveSpec& spec) {
+  return std::any_of(spec.poses.begin(), spec.poses.end(), [](const auto& c) { return c.rate.has_value(); });
+}
+
+// Whether an error of the fitting layer is about the accelerations of its constraint rather than
+// its velocities (ConstraintError::about_acceleration).
+bool about_acceleration(const SolveSpec&, const fitting::ConstraintError& e) { return e.about_acceleration(); }
+
 // The spec's "body" (spec.hpp): a box or a mass with an inertia, validated by Body::validate, whose
 // message becomes an InputError at the field it is about.
 Body parse_body(const Json& b, const Vector3<double>& reference_point) {
@@ -80,18 +88,22 @@ Body parse_body(const Json& b, const Vector3<double>& reference_point) {
 }
 
 // The solve's promise, checked on the solved motion with its exact kinematics: at every constraint
-// the pose (rotation up to sign, position of the reference point) and, where given, the velocity
-// and angular velocity, each within kSolutionTolerance of the problem's own scale — lengths L =
-// 1 + |reference point| + the largest constrained position; rates W = 1 + the largest |Ω| + 1/h
-// (h the shortest parameter step); speeds V = 1 + the largest |v| + L·W. Finite control poses
-// can still overflow where the motion is evaluated (positions near 1e308 over a short domain),
-// and badly scaled inputs (a velocity of 1e21 against positions of 1) lose the constraints to
-// rounding; both are UnmetConstraintError at the constraint concerned.
+// the pose (rotation up to sign, position of the reference point) and, where given, the velocity,
+// angular velocity, acceleration and angular acceleration, each within kSolutionTolerance of the
+// problem's own scale — lengths L = 1 + |reference point| + the largest constrained position;
+// rates W = 1 + the largest |Ω| + 1/h (h the shortest parameter step); speeds V = 1 + the largest
+// |v| + L·W; angular accelerations R = 1 + the largest |dΩ/dt| + W²; accelerations A = 1 + the
+// largest |a| + V·W (each derivative one more factor W: a motion over a step h turns at rates
+// ~1/h and moves at ~L/h). Finite control poses can still overflow where the motion is
+// evaluated (positions near 1e308 over a short domain), and badly scaled inputs (a velocity of
+// 1e21 against positions of 1) lose the constraints to rounding; both are UnmetConstraintError at
+// the constraint concerned.
 constexpr double kSolutionTolerance = 1e-6;
 
 void check_solution(const SolveSpec& spec, const AnyMotion& motion) {
   const Vector3<double>& ref = spec.reference_point;
   double length = 1.0 + ref.norm(), rate = 1.0, speed = 1.0, h = INFINITY;
+  double angular_rate = 1.0, acceleration = 1.0;
   for (std::size_t i = 0; i < spec.poses.size(); ++i) {
     const auto& c = spec.poses[i];
     length = std::max(length, 1.0 + ref.norm() + c.pose.transform_point(ref).norm());
@@ -99,10 +111,16 @@ void check_solution(const SolveSpec& spec, const AnyMotion& motion) {
       rate = std::max(rate, 1.0 + c.twist->angular_velocity.norm());
       speed = std::max(speed, 1.0 + c.twist->velocity.norm());
     }
+    if (c.rate) {
+      angular_rate = std::max(angular_rate, 1.0 + c.rate->angular_acceleration.norm());
+      acceleration = std::max(acceleration, 1.0 + c.rate->acceleration.norm());
+    }
     if (i > 0) h = std::min(h, c.t - spec.poses[i - 1].t);
   }
   rate += 1.0 / h;
   speed += length * rate;
+  angular_rate += rate * rate;
+  acceleration += speed * rate;
   const auto number = [](double x) { return fmt::format("{:.3g}", x); };
   const double norm_scale = reference_norm(motion);  // O(control poses): once
   for (std::size_t i = 0; i < spec.poses.size(); ++i) {
@@ -116,22 +134,33 @@ void check_solution(const SolveSpec& spec, const AnyMotion& motion) {
       throw UnmetConstraintError(at, "the solved motion overflows double precision at t = " + number(c.t) +
                                          " (its position, velocity or angular velocity there is beyond "
                                          "double); scale the inputs");
+    if (c.rate && (!k.acceleration.allFinite() || !k.angular_acceleration_world.allFinite()))
+      throw UnmetConstraintError(at, "the solved motion overflows double precision at t = " + number(c.t) +
+                                         " (its acceleration or angular acceleration there is beyond "
+                                         "double); scale the inputs");
     const Quaternion<double> q = k.pose.real_quat(), qc = c.pose.real_quat();
     const double qn = std::sqrt(dot(q, q)), qcn = std::sqrt(dot(qc, qc));
     const Eigen::Vector4d a(q.w / qn, q.x / qn, q.y / qn, q.z / qn), b(qc.w / qcn, qc.x / qcn, qc.y / qcn, qc.z / qcn);
     const double rotation = std::min((a - b).norm(), (a + b).norm());
     const double position = (k.position - c.pose.transform_point(ref)).norm() / length;
-    double velocity = 0, angular = 0;
+    double velocity = 0, angular = 0, linear_rate = 0, angular_rate_error = 0;
     if (c.twist) {
       velocity = (k.velocity - c.twist->velocity).norm() / speed;
       angular = (k.angular_velocity_world - c.twist->angular_velocity).norm() / rate;
     }
-    const double worst = std::max({rotation, position, velocity, angular});
+    if (c.rate) {
+      linear_rate = (k.acceleration - c.rate->acceleration).norm() / acceleration;
+      angular_rate_error = (k.angular_acceleration_world - c.rate->angular_acceleration).norm() / angular_rate;
+    }
+    const double worst = std::max({rotation, position, velocity, angular, linear_rate, angular_rate_error});
     if (!(worst <= kSolutionTolerance))
       throw UnmetConstraintError(
           at, "the constraints are too badly scaled for double precision: the solved motion misses this "
               "constraint by " + number(worst) + " of its scale (rotation " + number(rotation) + ", position " +
               number(position) + ", velocity " + number(velocity) + ", angular velocity " + number(angular) +
+              (c.rate ? ", acceleration " + number(linear_rate) + ", angular acceleration " +
+                            number(angular_rate_error)
+                      : std::string()) +
               "); scale the velocities, the positions or the parameters closer to each other");
   }
 }
@@ -179,8 +208,11 @@ SolveSpec parse_spec(const Json& j) {
     const std::string ptr = "/poses/" + std::to_string(i);
     const Json& p = poses[i];
     if (!p.is_object()) throw InputError(ptr, "expected an object");
-    reject_unknown_fields(p, ptr, {"t", "position", "axis", "angle", "velocity", "angular_velocity"},
-                          " (expected t, position, axis, angle, velocity, angular_velocity)");
+    reject_unknown_fields(p, ptr,
+                          {"t", "position", "axis", "angle", "velocity", "angular_velocity", "acceleration",
+                           "angular_acceleration"},
+                          " (expected t, position, axis, angle, velocity, angular_velocity, acceleration, "
+                          "angular_acceleration)");
     fitting::PoseConstraint c;
     c.t = read_number(require_field(p, "t", ptr), ptr + "/t");
     if (i > 0 && !(c.t > s.poses.back().t))
@@ -209,6 +241,20 @@ SolveSpec parse_spec(const Json& j) {
                       "missing: velocity and angular_velocity come together");
     if (hv) c.twist = fitting::Twist{read_vector3(p["velocity"], ptr + "/velocity"),
                                      read_vector3(p["angular_velocity"], ptr + "/angular_velocity")};
+    // The accelerations (fitting::TwistRate): together, and only where the velocities are given
+    // (the end construction builds the second control pose from the first).
+    const bool ha = p.contains("acceleration"), hb = p.contains("angular_acceleration");
+    if (ha != hb)
+      throw InputError(ptr + (ha ? "/angular_acceleration" : "/acceleration"),
+                      "missing: acceleration and angular_acceleration come together");
+    if (ha) {
+      if (!hv)
+        throw InputError(ptr + "/acceleration",
+                        "acceleration and angular_acceleration need velocity and angular_velocity on the "
+                        "same pose");
+      c.rate = fitting::TwistRate{read_vector3(p["acceleration"], ptr + "/acceleration"),
+                                  read_vector3(p["angular_acceleration"], ptr + "/angular_acceleration")};
+    }
     s.poses.push_back(c);
   }
   if (j.contains("body")) s.body = parse_body(j["body"], s.reference_point);
@@ -252,18 +298,28 @@ MotionFile solve(const SolveSpec& spec) {
     switch (e.kind()) {
       case K::invalid:
         throw InputError(pointer_of(e, ""), e.what());
-      case K::degree_too_small:
-        throw InputError("/degree", e.what());
+      case K::degree_too_small: {
+        // The fitting layer's message names the degree the constraints need; with accelerations
+        // on a Bézier motion, say that they count (the B-spline's message counts them itself).
+        std::string what = e.what();
+        if (spec.motion == "bezier" && has_rates(spec)) what += " (each pose counts one control pose, its velocities one more and its "
+                                     "accelerations one more)";
+        throw InputError("/degree", what);
+      }
       case K::infeasible:
-        throw UnmetConstraintError(pointer_of(e, "angular_velocity"), e.what());
+        // |Ω| ≥ 2n/(t1 − t0) (Theorem 5.1), or an end acceleration whose second control pose
+        // does not exist at this degree (end_construction.hpp, second_end_control_pose).
+        throw UnmetConstraintError(
+            pointer_of(e, about_acceleration(spec, e) ? "angular_acceleration" : "angular_velocity"), e.what());
       case K::unsupported:
       {
         // A B-spline end velocity is invalid input (the spline takes none there: exit 2); an
-        // interior velocity is a valid constraint this method cannot meet (exit 3).
+        // interior velocity or acceleration is a valid constraint this method cannot meet (exit 3).
+        const bool rate = about_acceleration(spec, e);
         const bool at_bspline_end = spec.motion == "bspline" && e.index() &&
                                     (*e.index() == 0 || *e.index() + 1 == spec.poses.size());
-        if (at_bspline_end) throw InputError(pointer_of(e, "velocity"), e.what());
-        throw UnmetConstraintError(pointer_of(e, "velocity"), e.what());
+        if (at_bspline_end && !rate) throw InputError(pointer_of(e, "velocity"), e.what());
+        throw UnmetConstraintError(pointer_of(e, rate ? "acceleration" : "velocity"), e.what());
       }
       case K::singular:
         throw UnmetConstraintError("/poses",

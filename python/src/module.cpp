@@ -324,7 +324,7 @@ py::dict sample_arrays(double t0, double t1, const std::vector<double>& ts, Samp
   const auto count = static_cast<py::ssize_t>(ts.size());
   py::array_t<double> t_out(count), pose({count, py::ssize_t{8}}), position({count, py::ssize_t{3}}),
       velocity({count, py::ssize_t{3}}), angular({count, py::ssize_t{3}}), axis({count, py::ssize_t{3}}),
-      angle(count);
+      angle(count), acceleration({count, py::ssize_t{3}}), angular_acceleration({count, py::ssize_t{3}});
   py::array_t<bool> defined(count);
   double* pt = t_out.mutable_data();
   double* pp = pose.mutable_data();
@@ -334,6 +334,8 @@ py::dict sample_arrays(double t0, double t1, const std::vector<double>& ts, Samp
   double* pa = axis.mutable_data();
   double* pg = angle.mutable_data();
   bool* pd = defined.mutable_data();
+  double* pc = acceleration.mutable_data();
+  double* pq = angular_acceleration.mutable_data();
   {
     py::gil_scoped_release release;
     const auto put = [](double* dst, std::size_t i, const Vec3& v) {
@@ -354,6 +356,8 @@ py::dict sample_arrays(double t0, double t1, const std::vector<double>& ts, Samp
       put(pa, i, s.axis);
       pg[i] = s.angle;
       pd[i] = s.axis_defined;
+      put(pc, i, s.acceleration);
+      put(pq, i, s.angular_acceleration);
     }
   }
   py::dict d;
@@ -365,6 +369,8 @@ py::dict sample_arrays(double t0, double t1, const std::vector<double>& ts, Samp
   d["angle"] = angle;
   d["axis"] = axis;
   d["axis_defined"] = defined;
+  d["acceleration"] = acceleration;
+  d["angular_acceleration"] = angular_acceleration;
   return d;
 }
 
@@ -464,7 +470,8 @@ void bind_common(py::class_<Bound<M>>& c) {
            "Kinematics at the parameters ts (or n equally spaced ones, ends included) of the body "
            "point `point` (default: the reference point), from exact derivatives: a dict of arrays "
            "t (N,), pose (N, 8), position, velocity, angular_velocity (world frame, per unit "
-           "parameter), axis (N, 3), angle (N,), axis_defined (N,).")
+           "parameter), axis (N, 3), angle (N,), axis_defined (N,), acceleration and "
+           "angular_acceleration (world frame, per unit parameter squared; N, 3).")
       .def("poses", &poses<M>, py::arg("ts") = py::none(), py::kw_only(), py::arg("n") = py::none(),
            "S(t) alone (as evaluated, not normalized) at the parameters ts, or at n equally spaced "
            "ones (ends included): an (N, 8) array.")
@@ -578,10 +585,10 @@ py::object solve(const py::object& spec_in) {
     try {
       file = io::solve(spec);
     } catch (const io::UnmetConstraintError& e) {
-      // An infeasible end (|Ω| ≥ 2n/(t1 − t0), Theorem 5.1) is located at its angular velocity.
-      const std::string suffix = "/angular_velocity";
+      // An infeasible end (|Ω| ≥ 2n/(t1 − t0), Theorem 5.1) is located at its angular velocity;
+      // one past it (no unit S2 for the end accelerations) at its angular acceleration.
       const std::string& p = e.pointer();
-      if (p.size() < suffix.size() || p.compare(p.size() - suffix.size(), suffix.size(), suffix) != 0) throw;
+      if (!p.ends_with("/angular_velocity") && !p.ends_with("/angular_acceleration")) throw;
       // The smallest Bézier degree that meets every constraint; a B-spline spec has none to offer
       // (its end rates come from the parameters, and the message says what would work).
       std::optional<int> degree;
@@ -873,7 +880,8 @@ void bind_compare(py::module_& m) {
            py::arg("point") = py::none(),
            "Kinematics at the parameters ts (or n equally spaced ones, ends included) of the body "
            "point `point` (default: the spec's reference point): the dict of BezierMotion.sample "
-           "(t, pose, position, velocity, angular_velocity, axis, angle, axis_defined).")
+           "(t, pose, position, velocity, angular_velocity, axis, angle, axis_defined, acceleration, "
+           "angular_acceleration).")
       .def_property_readonly("domain", [](const BoundCompared& b) { return py::make_tuple(b.motion.t0(), b.motion.t1()); })
       .def_property_readonly("breakpoints", [](const BoundCompared& b) { return values_array(b.motion.breakpoints()); },
                              "t0, the interior breakpoints (or knots) of the method's motion, t1.")

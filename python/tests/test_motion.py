@@ -55,8 +55,10 @@ def test_sample_matches_finite_differences(rng):
     m = BezierMotion(cp, reference_point=(0.3, -0.2, 0.5))
     ts = np.linspace(0.05, 0.95, 13)
     s = m.sample(ts)
-    assert set(s) == {"t", "pose", "position", "velocity", "angular_velocity", "angle", "axis", "axis_defined"}
+    assert set(s) == {"t", "pose", "position", "velocity", "angular_velocity", "angle", "axis", "axis_defined",
+                      "acceleration", "angular_acceleration"}
     assert s["pose"].shape == (13, 8) and s["position"].shape == (13, 3) and s["angle"].shape == (13,)
+    assert s["acceleration"].shape == (13, 3) and s["angular_acceleration"].shape == (13, 3)
     np.testing.assert_array_equal(s["t"], ts)
     for i, t in enumerate(ts):
         np.testing.assert_allclose(s["pose"][i], m.evaluate(t).coefficients, atol=1e-14)
@@ -73,6 +75,30 @@ def test_sample_matches_finite_differences(rng):
     sp, s0 = m.sample(ts, point=p), m.sample(ts, point=(0, 0, 0))
     expected = s0["velocity"] + np.cross(s0["angular_velocity"], sp["position"] - s0["position"])
     np.testing.assert_allclose(sp["velocity"], expected, atol=1e-10 * scale)
+
+
+def test_sample_accelerations_match_central_differences_of_the_velocities(rng):
+    # The acceleration of the body point and the world angular acceleration against central
+    # differences of the sampled velocity and angular velocity (error h²/6·|third derivative| plus
+    # rounding ε|v|/h, both ≈ 1e-9 here with h = 1e-5; tolerance 1e-6 of the scale).
+    cp = random_control_poses(rng, 5)
+    point = (0.3, -0.2, 0.5)
+    m = BezierMotion(cp, domain=(0.0, 2.0))
+    ts = np.linspace(0.1, 1.9, 11)
+    h = 1e-5
+    s, plus, minus = m.sample(ts, point=point), m.sample(ts + h, point=point), m.sample(ts - h, point=point)
+    dv = (plus["velocity"] - minus["velocity"]) / (2 * h)
+    dw = (plus["angular_velocity"] - minus["angular_velocity"]) / (2 * h)
+    assert np.abs(s["acceleration"]).max() > 0.1 and np.abs(s["angular_acceleration"]).max() > 0.1
+    np.testing.assert_allclose(s["acceleration"], dv, atol=1e-6 * (1 + np.abs(dv).max()))
+    np.testing.assert_allclose(s["angular_acceleration"], dw, atol=1e-6 * (1 + np.abs(dw).max()))
+    # Another point of the body: a(p) = a(0) + α × d + Ω × (Ω × d), d = position(p) − position(0).
+    s0 = m.sample(ts, point=(0, 0, 0))
+    d = s["position"] - s0["position"]
+    w = s0["angular_velocity"]
+    expected = s0["acceleration"] + np.cross(s0["angular_acceleration"], d) + np.cross(w, np.cross(w, d))
+    np.testing.assert_allclose(s["acceleration"], expected, atol=1e-9 * (1 + np.abs(expected).max()))
+    np.testing.assert_array_equal(s["angular_acceleration"], s0["angular_acceleration"])
 
 
 def test_sample_uniform_parameters(rng):

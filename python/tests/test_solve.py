@@ -51,6 +51,25 @@ def test_minimal_degree_and_bspline(example1_spec):
     np.testing.assert_allclose(s["angular_velocity"][2], spec["poses"][2]["angular_velocity"], atol=1e-10)
 
 
+def test_end_accelerations_are_met(example1_spec):
+    spec = copy.deepcopy(example1_spec)
+    del spec["degree"]
+    spec["poses"][0].update(acceleration=[0.5, -1.0, 2.0], angular_acceleration=[0.3, 0.2, -0.1])
+    spec["poses"][1].update(acceleration=[-1.0, 0.0, 1.0], angular_acceleration=[0.0, 0.5, 0.25])
+    m = g4motion.solve(spec)
+    assert m.degree == 5  # 2 poses + 2 velocity pairs + 2 acceleration pairs = 6 control poses
+    s = m.sample([0.0, 1.0])
+    for i, p in enumerate(spec["poses"]):
+        for key, tol in (("velocity", 1e-12), ("angular_velocity", 1e-12), ("acceleration", 1e-9),
+                         ("angular_acceleration", 1e-9)):
+            want = np.array(p[key], dtype=float)
+            assert np.linalg.norm(s[key][i] - want) <= tol * np.linalg.norm(want), (key, i, s[key][i])
+    # Only with the velocities of the same pose: a ValueError naming the field.
+    del spec["poses"][1]["velocity"], spec["poses"][1]["angular_velocity"]
+    with pytest.raises(ValueError, match="/poses/1/acceleration"):
+        g4motion.solve(spec)
+
+
 def test_numpy_values_in_the_spec(example1_spec):
     spec = copy.deepcopy(example1_spec)
     spec["poses"][1]["position"] = np.array([8.0, 10.0, 12.0])
@@ -112,6 +131,20 @@ def test_infeasible_end_carries_the_smallest_degree(example1_spec):
     spec["degree"] = e.degree
     m = g4motion.solve(spec)
     np.testing.assert_allclose(m.sample([0.0])["angular_velocity"][0], [10, 0, 0], atol=1e-10)
+
+
+def test_infeasible_end_acceleration_carries_the_smallest_degree(example1_spec):
+    spec = copy.deepcopy(example1_spec)
+    spec["poses"][0].update(acceleration=[0.0, 0.0, 0.0], angular_acceleration=[0.0, 0.0, 300.0])
+    spec["degree"] = 5
+    with pytest.raises(g4motion.InfeasibleEndError) as info:
+        g4motion.solve(spec)
+    e = info.value
+    assert e.pointer == "/poses/0/angular_acceleration"
+    assert e.degree is not None and e.degree > 5
+    spec["degree"] = e.degree
+    m = g4motion.solve(spec)
+    np.testing.assert_allclose(m.sample([0.0])["angular_acceleration"][0], [0, 0, 300], rtol=1e-9, atol=1e-7)
 
 
 def test_infeasible_bspline_end_has_no_degree(example1_spec):

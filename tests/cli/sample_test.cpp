@@ -3,6 +3,7 @@
 // exiting 2 with its name, the degenerate-norm error naming t.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iterator>
@@ -10,7 +11,11 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 #include <unistd.h>
+
+#include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
@@ -72,8 +77,10 @@ TEST_F(SampleCommand, JsonValuesMatchHandComputationAndLibrary) {
   EXPECT_NEAR(mid["pose"][0].get<double>(), 0.75 + 0.25 * std::cos(0.5), 1e-15);
   EXPECT_NEAR(mid["pose"][1].get<double>(), 0.5, 1e-15);
   EXPECT_NEAR(mid["pose"][4].get<double>(), 0.25 * std::sin(0.5), 1e-15);
-  for (const char* key : {"t", "pose", "position", "velocity", "axis", "angle", "angular_velocity"})
+  for (const char* key : {"t", "pose", "position", "velocity", "axis", "angle", "angular_velocity", "acceleration",
+                          "angular_acceleration"})
     EXPECT_TRUE(mid.contains(key)) << key;
+  EXPECT_EQ(mid.size(), 10u);
   const g4motion::BezierMotion<double> m({s0_, s1_, s2_}, 2.0, 4.0);
   const auto k = g4motion::kinematics(m, 3.0);
   for (int i = 0; i < 3; ++i) {
@@ -81,6 +88,8 @@ TEST_F(SampleCommand, JsonValuesMatchHandComputationAndLibrary) {
     EXPECT_NEAR(mid["velocity"][i].get<double>(), k.velocity[i], 1e-14);
     EXPECT_NEAR(mid["angular_velocity"][i].get<double>(), k.angular_velocity_world[i], 1e-14);
     EXPECT_NEAR(mid["axis"][i].get<double>(), k.axis_angle.axis[i], 1e-14);
+    EXPECT_NEAR(mid["acceleration"][i].get<double>(), k.acceleration[i], 1e-14);
+    EXPECT_NEAR(mid["angular_acceleration"][i].get<double>(), k.angular_acceleration_world[i], 1e-14);
   }
   // Ends: t = 2 is the identity (axis undefined, angle 0), t = 4 a rotation of 1 rad about z.
   EXPECT_EQ(a[0]["angle"], 0.0);
@@ -125,7 +134,7 @@ TEST_F(SampleCommand, CsvIsWrittenWhole) {
   EXPECT_EQ(line.rfind("t,pose_1,", 0), 0u);
   while (std::getline(in, line)) {
     ++lines;
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 22);
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 28);
     EXPECT_EQ(line.find("nan"), std::string::npos);
   }
   EXPECT_EQ(lines, 11);
@@ -158,9 +167,89 @@ TEST_F(SampleCommand, NoOutputPrintsANegativeZero) {
       EXPECT_NE(std::strtod(out->c_str() + p, nullptr), 0.0)
           << "negative zero in output: ..." << out->substr(p > 20 ? p - 20 : 0, 40);
   }
-  // The header names the pose coefficients as the paper does.
-  EXPECT_EQ(csv_text.rfind("t,pose_1,pose_εe01,pose_εe02,pose_εe03,pose_e12,pose_e13,pose_e23,pose_εω,", 0),
-            0u);
+  // The header names the pose coefficients as the paper does, and the accelerations come last.
+  EXPECT_EQ(csv_text.substr(0, csv_text.find('\n') + 1),
+            "t,pose_1,pose_εe01,pose_εe02,pose_εe03,pose_e12,pose_e13,pose_e23,pose_εω,"
+            "position_x,position_y,position_z,velocity_x,velocity_y,velocity_z,"
+            "axis_x,axis_y,axis_z,axis_defined,angle,angular_velocity_x,angular_velocity_y,angular_velocity_z,"
+            "acceleration_x,acceleration_y,acceleration_z,"
+            "angular_acceleration_x,angular_acceleration_y,angular_acceleration_z\n");
+}
+
+// The CSV file `path` as its header's column names and rows of numbers.
+std::pair<std::vector<std::string>, std::vector<std::vector<double>>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, field;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::istringstream h(line); std::getline(h, field, ',');) names.push_back(field);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    rows.emplace_back();
+    for (std::istringstream r(line); std::getline(r, field, ',');) rows.back().push_back(std::strtod(field.c_str(), nullptr));
+  }
+  return {names, rows};
+}
+
+TEST_F(SampleCommand, AccelerationsAgreeWithCentralDifferencesOfTheVelocities) {
+  // A cubic through rotations and translations, sampled at t and t ± h for the body point
+  // (1, −0.5, 2): acceleration ≈ (v(t + h) − v(t − h))/2h and angular acceleration ≈
+  // (Ω(t + h) − Ω(t − h))/2h. The central difference errs by h²/6·|third derivative| (≈ 1e-10
+  // here with h = 1e-5, the derivatives being O(10–100)) plus rounding ε|v|/h (≈ 1e-10); the
+  // tolerance 1e-6·(1 + |a|) is far above both and far below any wrong formula.
+  const json cubic = {{"motion", "bezier"},
+                      {"degree", 3},
+                      {"control_poses",
+                       {pose_json(s0_), pose_json(Pose<double>::from_position_axis_angle(V(1, 2, 0), V(1, 0, 0), 0.7)),
+                        pose_json(Pose<double>::from_position_axis_angle(V(-1, 0, 3), V(0, 1, 1).normalized(), 1.9)),
+                        pose_json(s2_)}},
+                      {"domain", {2.0, 4.0}}};
+  const std::string f = write(cubic);
+  const double h = 1e-5;
+  std::string ts;
+  for (const double t : {2.3, 3.0, 3.7})
+    ts += fmt::format("{}{},{},{}", ts.empty() ? "" : ",", t - h, t, t + h);
+  const Result r = sample({f, "--t", ts, "--point", "1,-0.5,2", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json a = json::parse(r.out);
+  ASSERT_EQ(a.size(), 9u);
+  const auto at = [&](std::size_t i, const char* key) {
+    return V(a[i][key][0].get<double>(), a[i][key][1].get<double>(), a[i][key][2].get<double>());
+  };
+  for (std::size_t j = 0; j < 3; ++j) {
+    const std::size_t minus = 3 * j, mid = 3 * j + 1, plus = 3 * j + 2;
+    const V dv = (at(plus, "velocity") - at(minus, "velocity")) / (2 * h);
+    const V dw = (at(plus, "angular_velocity") - at(minus, "angular_velocity")) / (2 * h);
+    const V acc = at(mid, "acceleration"), alpha = at(mid, "angular_acceleration");
+    EXPECT_GT(acc.norm(), 0.1) << j;  // a real check: neither is zero here
+    EXPECT_GT(alpha.norm(), 0.1) << j;
+    EXPECT_LE((acc - dv).norm(), 1e-6 * (1 + acc.norm())) << j << ": " << acc.transpose() << " vs " << dv.transpose();
+    EXPECT_LE((alpha - dw).norm(), 1e-6 * (1 + alpha.norm())) << j << ": " << alpha.transpose() << " vs " << dw.transpose();
+  }
+  // The CSV has the same numbers in the columns of the header (shortest round-trip text, so
+  // exactly), and the text output two more lines.
+  const std::string csv = (dir_ / "acc.csv").string();
+  ASSERT_EQ(sample({f, "--t", ts, "--point", "1,-0.5,2", "--csv", csv}).status, 0);
+  const auto [names, rows] = read_csv(csv);
+  ASSERT_EQ(rows.size(), 9u);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    return static_cast<std::size_t>(it - names.begin());
+  };
+  for (std::size_t i = 0; i < 9; ++i) {
+    ASSERT_EQ(rows[i].size(), names.size());
+    for (int k = 0; k < 3; ++k) {
+      const std::string axis(1, "xyz"[k]);
+      EXPECT_EQ(rows[i][column("acceleration_" + axis)], a[i]["acceleration"][k].get<double>()) << i;
+      EXPECT_EQ(rows[i][column("angular_acceleration_" + axis)], a[i]["angular_acceleration"][k].get<double>()) << i;
+      EXPECT_EQ(rows[i][column("velocity_" + axis)], a[i]["velocity"][k].get<double>()) << i;
+    }
+  }
+  const Result text = sample({f, "--t", "3"});
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("\n  acceleration     ("), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("\n  angular_acceleration ("), std::string::npos) << text.out;
 }
 
 TEST_F(SampleCommand, BSplineAndSlerpFiles) {

@@ -2,6 +2,7 @@
 // JSON pointers, write-then-rename, nothing written on failure, no NaN.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -123,6 +124,21 @@ TEST_F(SolveCommand, InvalidInputNamesTheField) {
       {"degree not integer", with([](json& s) { s["degree"] = 4.5; }), "/degree"},
       {"degree huge", with([](json& s) { s["degree"] = 1000000; }), "/degree"},
       {"velocity alone", with([](json& s) { s["poses"][0].erase("angular_velocity"); }), "/poses/0/angular_velocity"},
+      {"acceleration alone", with([](json& s) { s["poses"][0]["acceleration"] = {1, 0, 0}; }),
+       "/poses/0/angular_acceleration"},
+      {"accelerations without velocities", with([](json& s) {
+         s["poses"][1]["acceleration"] = {1, 0, 0};
+         s["poses"][1]["angular_acceleration"] = {0, 0, 1};
+       }),
+       "/poses/1/acceleration"},
+      {"non-finite acceleration", [&] {
+         json s = good;
+         s["poses"][0]["acceleration"] = {1, 0, 0};
+         s["poses"][0]["angular_acceleration"] = {0, 0, 1};
+         std::string t = s.dump();
+         const std::string key = "\"angular_acceleration\":[0,0,1]";
+         return t.replace(t.find(key), key.size(), "\"angular_acceleration\":[0,0,-1e999]");
+       }(), "/poses/0/angular_acceleration/2"},
       {"bad motion", with([](json& s) { s["motion"] = "nurbs"; }), "/motion"},
       {"bad unit", with([](json& s) { s["angle_unit"] = "grad"; }), "/angle_unit"},
       // Two "velocity" entries: nlohmann would keep the last one silently.
@@ -166,16 +182,112 @@ TEST_F(SolveCommand, InfeasibleConstraintsSayWhatWorks) {
   const Result ok = solve_json(s);
   ASSERT_EQ(ok.status, 0) << ok.err;
   EXPECT_EQ(json::parse(ok.out)["degree"], 4);
-  // B-spline: interior velocities are refused with a clear message (status 3).
+  // B-spline: interior velocities are met (fitting/interpolation.hpp), as the sampled motion shows.
   json b = spec_of("example3");
   b.erase("degree");
   b["motion"] = "bspline";
   b["poses"][1]["velocity"] = {1, 0, 0};
   b["poses"][1]["angular_velocity"] = {0, 0, 1};
   const Result rb = solve_json(b);
-  EXPECT_EQ(rb.status, 3);
-  EXPECT_NE(rb.err.find("/poses/1/velocity"), std::string::npos) << rb.err;
-  EXPECT_NE(rb.err.find("interior"), std::string::npos) << rb.err;
+  ASSERT_EQ(rb.status, 0) << rb.err;
+  const std::string motion = write("bspline.motion.json", rb.out);
+  const std::string t = json(b["poses"][1]["t"]).dump();
+  const Result mid = g4motion::cli::test::run_command(g4motion::cli::run_sample, {motion, "--t", t, "--json"});
+  ASSERT_EQ(mid.status, 0) << mid.err;
+  const json at = json::parse(mid.out)[0];
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(at["velocity"][i].get<double>(), b["poses"][1]["velocity"][i].get<double>(), 1e-9) << i;
+    EXPECT_NEAR(at["angular_velocity"][i].get<double>(), b["poses"][1]["angular_velocity"][i].get<double>(), 1e-9)
+        << i;
+  }
+}
+
+// Example 1's poses and velocities with accelerations at both ends.
+json with_end_accelerations(json s) {
+  s.erase("degree");
+  s["poses"][0]["acceleration"] = {0.5, -1.0, 2.0};
+  s["poses"][0]["angular_acceleration"] = {0.3, 0.2, -0.1};
+  s["poses"][1]["acceleration"] = {-1.0, 0.0, 1.0};
+  s["poses"][1]["angular_acceleration"] = {0.0, 0.5, 0.25};
+  return s;
+}
+
+// |a − b| / |b| for 3-vectors given as JSON arrays.
+double relative_error(const json& a, const json& b) {
+  double d = 0, n = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    d += std::pow(a[i].get<double>() - b[i].get<double>(), 2);
+    n += std::pow(b[i].get<double>(), 2);
+  }
+  return std::sqrt(d / n);
+}
+
+TEST_F(SolveCommand, EndAccelerationsAreMetInTheSampledMotion) {
+  for (const char* motion : {"bezier", "bspline"}) {
+    json s = with_end_accelerations(spec_of("example1"));
+    s["motion"] = motion;
+    const std::string out = (dir_ / (std::string(motion) + ".motion.json")).string();
+    const Result r = run({write("spec.json", s.dump()), "-o", out});
+    ASSERT_EQ(r.status, 0) << motion << ": " << r.err;
+    std::ifstream in(out);
+    const json m = json::parse(in);
+    // The Bézier's default degree counts the accelerations: 2 poses + 2 velocity pairs + 2
+    // acceleration pairs = 6 control poses.
+    if (std::string(motion) == "bezier") {
+      EXPECT_EQ(m["degree"], 5);
+    }
+    const Result sampled = g4motion::cli::test::run_command(g4motion::cli::run_sample, {out, "--t", "0,1", "--json"});
+    ASSERT_EQ(sampled.status, 0) << sampled.err;
+    const json a = json::parse(sampled.out);
+    ASSERT_EQ(a.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+      const json& p = s["poses"][i];
+      EXPECT_LE(relative_error(a[i]["velocity"], p["velocity"]), 1e-12) << motion << " " << i;
+      EXPECT_LE(relative_error(a[i]["angular_velocity"], p["angular_velocity"]), 1e-12) << motion << " " << i;
+      EXPECT_LE(relative_error(a[i]["acceleration"], p["acceleration"]), 1e-9) << motion << " " << i;
+      EXPECT_LE(relative_error(a[i]["angular_acceleration"], p["angular_acceleration"]), 1e-9) << motion << " " << i;
+    }
+  }
+}
+
+TEST_F(SolveCommand, AccelerationsThatCannotBeMetSayWhatWorks) {
+  const json s = with_end_accelerations(spec_of("example1"));
+  const std::string out = (dir_ / "out.json").string();
+  // A degree below the count: invalid input (2) at /degree, naming the degree needed.
+  json low = s;
+  low["degree"] = 4;
+  const Result r2 = run({write("spec.json", low.dump()), "-o", out});
+  EXPECT_EQ(r2.status, 2) << r2.err;
+  EXPECT_NE(r2.err.find("/degree:"), std::string::npos) << r2.err;
+  EXPECT_NE(r2.err.find("(degree 5)"), std::string::npos) << r2.err;
+  EXPECT_FALSE(fs::exists(out));
+  // An end angular acceleration degree 5 cannot meet: unmet (3) at it, naming a degree that works.
+  json hard = s;
+  hard["degree"] = 5;
+  hard["poses"][1]["angular_acceleration"] = {300.0, 0.0, 0.0};
+  const Result r3 = run({write("spec.json", hard.dump()), "-o", out});
+  EXPECT_EQ(r3.status, 3) << r3.err;
+  EXPECT_NE(r3.err.find("/poses/1/angular_acceleration:"), std::string::npos) << r3.err;
+  EXPECT_NE(r3.err.find("use degree"), std::string::npos) << r3.err;
+  EXPECT_FALSE(fs::exists(out));
+  // An interior acceleration: a Bézier meets it; a B-spline refuses it (3) at the field.
+  json interior = s;
+  interior["poses"].insert(interior["poses"].begin() + 1,
+                           json{{"t", 0.5}, {"position", {4, 5, 6}}, {"axis", {0, 1, 0}}, {"angle", 0.5},
+                                {"velocity", {8, 10, 12}}, {"angular_velocity", {0, 1, 0}},
+                                {"acceleration", {0, 0, 1}}, {"angular_acceleration", {1, 0, 0}}});
+  const Result rb = solve_json(interior);
+  ASSERT_EQ(rb.status, 0) << rb.err;
+  const std::string motion = write("interior.motion.json", rb.out);
+  const Result mid = g4motion::cli::test::run_command(g4motion::cli::run_sample, {motion, "--t", "0.5", "--json"});
+  ASSERT_EQ(mid.status, 0) << mid.err;
+  EXPECT_LE(relative_error(json::parse(mid.out)[0]["acceleration"], json{0, 0, 1}), 1e-9) << mid.out;
+  EXPECT_LE(relative_error(json::parse(mid.out)[0]["angular_acceleration"], json{1, 0, 0}), 1e-9) << mid.out;
+  interior["motion"] = "bspline";
+  const Result rs = run({write("spec.json", interior.dump()), "-o", out});
+  EXPECT_EQ(rs.status, 3) << rs.err;
+  EXPECT_NE(rs.err.find("/poses/1/acceleration:"), std::string::npos) << rs.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(SolveCommand, BSpline) {

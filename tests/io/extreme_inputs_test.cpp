@@ -24,7 +24,9 @@ double relative_error(const V& got, const V& expected, double scale) {
 
 // Solves `spec_text` and checks every constraint with the exact kinematics of the solved motion,
 // relative to the largest magnitude of its kind in the spec.
-void expect_constraints_met(const std::string& spec_text) {
+// With `sampled` (the default), every constraint's sample (sample_from_kinematics) must be finite;
+// without, only what the constraints are about (a motion whose acceleration overflows).
+void expect_constraints_met(const std::string& spec_text, bool sampled = true) {
   const SolveSpec spec = parse_spec(parse_spec_text(spec_text));
   const MotionFile file = solve(spec);
   const AnyMotion motion = make_motion(file);
@@ -44,8 +46,9 @@ void expect_constraints_met(const std::string& spec_text) {
     const Kinematics<double> k =
         std::visit([&](const auto& m) { return kinematics(m, c.t, spec.reference_point); }, motion);
     ASSERT_FALSE(k.degenerate) << i;
-    const MotionSample s = sample_from_kinematics(k, c.t);  // finite, or it throws
-    EXPECT_LE(relative_error(s.position, c.pose.transform_point(spec.reference_point), std::max(r_scale, 1.0)), 1e-9) << i;
+    ASSERT_TRUE(k.position.allFinite() && k.velocity.allFinite() && k.angular_velocity_world.allFinite()) << i;
+    if (sampled) (void)sample_from_kinematics(k, c.t);  // finite, or it throws
+    EXPECT_LE(relative_error(k.position, c.pose.transform_point(spec.reference_point), std::max(r_scale, 1.0)), 1e-9) << i;
     // The rotation: S(t) normalized against the constraint's pose, up to the sign of S.
     const Pose<double> unit = k.pose * (1.0 / std::sqrt(k.norm.scalar));
     const auto q = [](const Pose<double>& p) {
@@ -55,8 +58,8 @@ void expect_constraints_met(const std::string& spec_text) {
     const double same = (q(unit) - q(c.pose)).norm(), opposite = (q(unit) + q(c.pose)).norm();
     EXPECT_LE(std::min(same, opposite), 1e-9) << i;
     if (c.twist) {
-      EXPECT_LE(relative_error(s.velocity, c.twist->velocity, v_scale), 1e-9) << i;
-      EXPECT_LE(relative_error(s.angular_velocity, c.twist->angular_velocity, w_scale), 1e-9) << i;
+      EXPECT_LE(relative_error(k.velocity, c.twist->velocity, v_scale), 1e-9) << i;
+      EXPECT_LE(relative_error(k.angular_velocity_world, c.twist->angular_velocity, w_scale), 1e-9) << i;
     }
   }
 }
@@ -85,9 +88,19 @@ TEST(ExtremeInputs, HugeAnglesAreTakenModuloTwoPi) {
 }
 
 TEST(ExtremeInputs, ParametersATinyDistanceApart) {
-  expect_constraints_met(R"({"poses": [
+  // Over 1e-300 the solved motion is correct, but its acceleration (about 1/h² = 1e600) is beyond
+  // double: its samples, which report the acceleration, are the overflow error.
+  const std::string tiny = R"({"poses": [
     {"t": 0, "position": [0, 0, 0], "axis": [0, 0, 1], "angle": 0, "velocity": [1, 0, 0], "angular_velocity": [0, 0, 1]},
-    {"t": 1e-300, "position": [1, 0, 0], "axis": [0, 0, 1], "angle": 1}]})");
+    {"t": 1e-300, "position": [1, 0, 0], "axis": [0, 0, 1], "angle": 1}]})";
+  expect_constraints_met(tiny, /*sampled=*/false);
+  const AnyMotion motion = make_motion(solve(parse_spec(parse_spec_text(tiny))));
+  try {
+    (void)sample_motion(motion, 0.0, V::Zero());
+    ADD_FAILURE() << "an acceleration of about 1e600 was sampled";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "the motion overflows or is undefined at t = 0");
+  }
   expect_constraints_met(R"({"poses": [
     {"t": 1, "position": [0, 0, 0], "axis": [0, 0, 1], "angle": 0},
     {"t": 1.0000000000000002, "position": [1, 0, 0], "axis": [0, 0, 1], "angle": 1}]})");

@@ -5,11 +5,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <fmt/format.h>
@@ -70,24 +72,86 @@ TEST(SampleWriter, CsvRowsAreFullPrecisionShortestNumbers) {
   MotionSample s{0.1, Pose<double>(1e-300, -2.5e300, 1.0 / 3.0, -0.0 + 0.0, 123456789.0, 5e-324, 1e16, -7.25),
                  Vector3<double>(1e21, -1e-7, 0.5), Vector3<double>(2, 3, 4), Vector3<double>(0, 0, 1),
                  Vector3<double>(-1.7976931348623157e308, 2.2250738585072014e-308, 9.999999999999999e22),
-                 3.141592653589793, false};
+                 3.141592653589793, false,
+                 // The longest numbers fmt prints (24 characters: sign, 17 digits, point, e-308)
+                 // in the last fields: the row's stack buffer, sized by the number of fields,
+                 // holds them.
+                 Vector3<double>(-2.2250738585072014e-308, -1.2345678901234567e-300, 4.9406564584124654e-324),
+                 Vector3<double>(-1.7976931348623157e308, -2.2250738585072019e-308, -1.0000000000000002e-300)};
   std::string expected = fmt::format("{}", s.t);
   for (int i = 0; i < 8; ++i) expected += fmt::format(",{}", s.pose[i]);
   for (const auto* v : {&s.position, &s.velocity, &s.axis}) expected += fmt::format(",{},{},{}", v->x(), v->y(), v->z());
-  expected += fmt::format(",0,{},{},{},{}\n", s.angle, s.angular_velocity.x(), s.angular_velocity.y(),
-                          s.angular_velocity.z());
+  expected += fmt::format(",0,{}", s.angle);
+  for (const auto* v : {&s.angular_velocity, &s.acceleration, &s.angular_acceleration})
+    expected += fmt::format(",{},{},{}", v->x(), v->y(), v->z());
+  expected += "\n";
   const std::string csv = samples_csv({s});
   EXPECT_EQ(csv.substr(csv.find('\n') + 1), expected);
-  // and every field reads back exactly.
+  // and every field reads back exactly, one per column of the header.
   std::istringstream row(expected);
   std::string field;
   std::vector<double> back;
   while (std::getline(row, field, ',')) back.push_back(std::strtod(field.c_str(), nullptr));
-  ASSERT_EQ(back.size(), 23u);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  ASSERT_EQ(back.size(), 29u);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1, back.size());
   EXPECT_EQ(back[2], -2.5e300);
   EXPECT_EQ(back[3], 1.0 / 3.0);
   EXPECT_EQ(back[6], 5e-324);
   EXPECT_EQ(back[20], -1.7976931348623157e308);
+  EXPECT_EQ(back[23], -2.2250738585072014e-308);
+  EXPECT_EQ(back[25], 4.9406564584124654e-324);
+  EXPECT_EQ(back[26], -1.7976931348623157e308);
+  EXPECT_EQ(back[28], -1.0000000000000002e-300);
+}
+
+TEST(SampleMotion, AccelerationsAreTheExactKinematics) {
+  // The new fields are the kinematics' point acceleration and world angular acceleration (not the
+  // body ones), for the body point asked for, in every output format.
+  const AnyMotion m = random_motion();
+  const Vector3<double> point(0.5, -1, 2);
+  const auto& bezier = std::get<BezierMotion<double>>(m);
+  for (const double t : {0.0, 0.7, 2.0}) {
+    const MotionSample s = sample_motion(m, t, point);
+    const Kinematics<double> k = kinematics(bezier, t, point);
+    EXPECT_EQ(s.acceleration, k.acceleration) << t;
+    EXPECT_EQ(s.angular_acceleration, k.angular_acceleration_world) << t;
+    EXPECT_GT((k.angular_acceleration_world - k.angular_acceleration_body).norm(), 1e-6) << t;  // not the body one
+    const Json j = sample_json(s);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(j["acceleration"][i].get<double>(), s.acceleration[i]);
+      EXPECT_EQ(j["angular_acceleration"][i].get<double>(), s.angular_acceleration[i]);
+    }
+    std::ostringstream text;
+    write_samples_text(text, {s});
+    EXPECT_NE(text.str().find(fmt::format("\n  acceleration     ({:.9g}, {:.9g}, {:.9g})\n", s.acceleration.x(),
+                                          s.acceleration.y(), s.acceleration.z())),
+              std::string::npos)
+        << text.str();
+    EXPECT_NE(text.str().find(fmt::format("\n  angular_acceleration ({:.9g}, {:.9g}, {:.9g})\n",
+                                          s.angular_acceleration.x(), s.angular_acceleration.y(),
+                                          s.angular_acceleration.z())),
+              std::string::npos)
+        << text.str();
+  }
+}
+
+TEST(SampleMotion, AnAccelerationBeyondDoubleIsAnError) {
+  // A quadratic over a domain of 1e-200: S' ~ 1e200 (finite), S'' ~ 1e400 (not). Position and
+  // velocity are finite; the acceleration is not, and the sample says so as for the others.
+  const AnyMotion m = BezierMotion<double>({Pose<double>(1, 0, 0, 0, 0, 0, 0, 0), Pose<double>(1, 1, 0, 0, 0, 0, 0, 0),
+                                            Pose<double>(1, 0, 0, 0, 0, 0, 0, 0)},
+                                           0.0, 1e-200);
+  const auto& bezier = std::get<BezierMotion<double>>(m);
+  const Kinematics<double> k = kinematics(bezier, 0.0, Vector3<double>(Vector3<double>::Zero()));
+  ASSERT_TRUE(k.position.allFinite() && k.velocity.allFinite() && k.angular_velocity_world.allFinite());
+  ASSERT_FALSE(k.acceleration.allFinite() && k.angular_acceleration_world.allFinite());
+  try {
+    (void)sample_motion(m, 0.0, Vector3<double>::Zero());
+    FAIL() << "a non-finite acceleration was sampled";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "the motion overflows or is undefined at t = 0");
+  }
 }
 
 TEST(SampleParameters, UniformIsComputedOneAtATime) {

@@ -1,7 +1,9 @@
 // Sampling a motion as `g4motion sample` reports it: at each parameter t the pose S(t) as evaluated,
-// the position and velocity of a body point, the axis and angle of the rotation and the world-frame
-// angular velocity — all from exact derivatives (motion/kinematics.hpp) — and the three output
-// formats (JSON array, CSV rows, text), written as the samples come, in constant memory.
+// the position, velocity and acceleration of a body point, the axis and angle of the rotation and
+// the world-frame angular velocity and angular acceleration — all from exact derivatives
+// (motion/kinematics.hpp; derivatives per unit parameter and per unit parameter squared) — and the
+// three output formats (JSON array, CSV rows, text), written as the samples come, in constant
+// memory.
 #pragma once
 
 #include <ostream>
@@ -20,6 +22,9 @@ struct MotionSample {
   Vector3<double> position, velocity, axis, angular_velocity;
   double angle;       ///< in [0, 2π], sin(γ/2) ≥ 0
   bool axis_defined;  ///< false at the identity rotation (axis printed as (0, 0, 1))
+  /// d²/dt² of the body point's position, and dΩ/dt of the world angular velocity
+  /// (Kinematics::acceleration, Kinematics::angular_acceleration_world).
+  Vector3<double> acceleration, angular_acceleration;
 };
 
 /// The i-th of n ≥ 1 parameters equally spaced over [t0, t1], both ends exact (n = 1: t0).
@@ -63,11 +68,13 @@ MotionSample sample_motion(const AnyMotion& motion, double t, const Vector3<doub
 MotionSample sample_from_kinematics(const Kinematics<double>& k, double t);
 
 /// One sample as a JSON object {t, pose, position, velocity, axis, axis_defined, angle,
-/// angular_velocity}.
+/// angular_velocity, acceleration, angular_acceleration} (nlohmann writes the keys sorted).
 Json sample_json(const MotionSample& s);
 /// The samples as a JSON array of sample_json objects.
 Json samples_json(const std::vector<MotionSample>& samples);
-/// The samples as CSV: a header line, then one row per sample, full precision.
+/// The samples as CSV: a header line (t, pose_1 … pose_εω, position_x/y/z, velocity_x/y/z,
+/// axis_x/y/z, axis_defined, angle, angular_velocity_x/y/z, acceleration_x/y/z,
+/// angular_acceleration_x/y/z), then one row per sample, full precision.
 std::string samples_csv(const std::vector<MotionSample>& samples);
 /// The samples as text, 9 significant digits.
 void write_samples_text(std::ostream& out, const std::vector<MotionSample>& samples);

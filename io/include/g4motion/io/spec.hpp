@@ -3,12 +3,17 @@
 //    "reference_point": [x, y, z] (optional, body coordinates, default origin),
 //    "angle_unit": "rad" | "deg" (default "rad"),
 //    "poses": [{"t": .., "position": [..], "axis": [..], "angle": ..,
-//               "velocity": [..], "angular_velocity": [..]}, ...],
+//               "velocity": [..], "angular_velocity": [..],
+//               "acceleration": [..], "angular_acceleration": [..]}, ...],
 //    "body": {"box": [a, b, c], "mass": m, "centre": [..]}
 //          | {"mass": m, "inertia": [[..], [..], [..]], "centre": [..]} (optional)}
 // t strictly increasing (the first and last define the domain); velocity (of the reference
-// point) and angular_velocity (world frame) are d/dt, optional, and come together; the axis is
-// normalized (a zero axis is allowed only with a zero angle). Unknown keys are errors.
+// point) and angular_velocity (world frame) are d/dt, optional, and come together; acceleration
+// (d²/dt² of the reference point) and angular_acceleration (dΩ/dt, world frame) are optional,
+// come together, and only on a pose that has velocity and angular_velocity
+// (fitting::PoseConstraint::rate; a Bézier motion meets them at any pose, a B-spline only at
+// the ends). Every number is finite. The axis is normalized (a zero axis is allowed only with a
+// zero angle). Unknown keys are errors.
 //
 // "body" is the rigid body the comparison metrics weigh a motion with (g4motion compare;
 // motion/body.hpp): a solid box of side lengths a, b, c along the body axes, or a mass with its
@@ -51,8 +56,15 @@ SolveSpec parse_spec(const Json& j);
 
 /// Solves a spec as `g4motion solve` does (Theorem 5.1 at the ends, interior poses by the
 /// interpolation layer); the result has only finite numbers. Throws InputError (invalid input,
-/// e.g. a degree too small for the constraints) or UnmetConstraintError (valid constraints that
-/// cannot be met as asked; the message says what would work), each at the field at fault.
+/// e.g. a degree too small for the constraints, at /degree, naming the degree they need) or
+/// UnmetConstraintError (valid constraints that cannot be met as asked — e.g. an angular velocity
+/// or acceleration infeasible at the given degree, interior accelerations on a B-spline; the
+/// message says what would work), each at the field at fault. The result is checked against every
+/// constraint with its exact kinematics, to 1e-6 of the problem's own scale (spec.cpp,
+/// check_solution): lengths L = 1 + |reference point| + the largest |position|, rates
+/// W = 1 + the largest |Ω| + 1/h (h the shortest parameter step), speeds V = 1 + the largest
+/// |v| + L·W, angular accelerations 1 + the largest |dΩ/dt| + W², accelerations
+/// 1 + the largest |a| + V·W; a miss is an UnmetConstraintError at the constraint.
 MotionFile solve(const SolveSpec& spec);
 
 }  // namespace g4motion::io
