@@ -9,6 +9,11 @@ the same control poses, and of two comparison methods built from the same constr
 Belta-Kumar projected Hermite motion and the Zefran-Kumar least-energy optimum), with the body
 frames of the Bezier motion at t = i/n (thick), its frames at a few samples (thin) and the control
 poses' own frames (dashed). Writes FIGDIR/<example>.png.
+
+For the extension beyond the paper (results.json "extensions", "zero_end_accelerations": an
+example solved again with zero end accelerations), draws the speed |v(t)| of the reference point
+and the angular speed |Omega(t)| of the example's motion and of the new one, side by side, with
+their peaks marked. Writes FIGDIR/<its "figure">.
 """
 import json
 import os
@@ -82,6 +87,34 @@ def figure(name, ex, path):
     plt.close(fig)
 
 
+def accelerations_figure(ext, path):
+    t = ext["t"]
+    motions = (("original", f"{ext['example']} (the paper's motion), degree "
+                f"{ext['original']['degree']}", "black", "-"),
+               ("zero_end_accelerations", "zero end accelerations (a = 0, α = 0), degree "
+                f"{ext['zero_end_accelerations']['degree']}", "tab:red", "--"))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for ax, key, peak, ylabel in ((axes[0], "speed", "peak_speed", "speed |v(t)|"),
+                                  (axes[1], "angular_speed", "peak_angular_speed",
+                                   "angular speed |Ω(t)|")):
+        for m, label, colour, style in motions:
+            ax.plot(t, ext[m][key], color=colour, ls=style, lw=2, label=label)
+            p = ext[m][peak]
+            ax.plot([p["t"]], [p["value"]], "o", color=colour, ms=5)
+        ax.set_xlabel("t")
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="best", fontsize=8)
+    worst = ext["worst_end_acceleration"]["original"]
+    fig.suptitle(f"{ext['example']}: the same poses and velocities with zero end accelerations "
+                 f"(extension beyond the paper)\nthe paper's motion has |a| up to "
+                 f"{worst['acceleration']:.3g}, |α| up to {worst['angular_acceleration']:.3g} "
+                 f"at its ends; dots: peaks", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def main(argv):
     if len(argv) != 3:
         print(__doc__, file=sys.stderr)
@@ -91,6 +124,9 @@ def main(argv):
     os.makedirs(argv[2], exist_ok=True)
     for name, ex in results["examples"].items():
         figure(name, ex, os.path.join(argv[2], name + ".png"))
+    ext = results.get("extensions", {}).get("zero_end_accelerations")
+    if ext is not None:
+        accelerations_figure(ext, os.path.join(argv[2], ext["figure"]))
     return 0
 
 

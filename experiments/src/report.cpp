@@ -13,6 +13,7 @@
 
 #include "g4motion/algebra/instruction_set.hpp"
 #include "g4motion/experiments/compare.hpp"
+#include "g4motion/experiments/reproduction.hpp"
 #include "g4motion/io/errors.hpp"
 
 namespace g4motion::experiments {
@@ -224,6 +225,102 @@ std::string energy_ratio_table(const Json& examples) {
       << fmt::format("{:.2f}", hi)
       << " times the least covariant-acceleration energy on these examples. The per-example "
          "tables above give the other metrics.\n\n";
+  return r.str();
+}
+
+// A number at 5 decimals, with round-off below the last digit shown as 0 (not −0); a vector of
+// them; "–" for null.
+std::string f5z(const Json& x) {
+  const std::string t = f5(x.get<double>());
+  return t == "-0.00000" ? std::string("0.00000") : t;
+}
+std::string v5z(const Json& v) {
+  return fmt::format("({}, {}, {})", f5z(v[0]), f5z(v[1]), f5z(v[2]));
+}
+std::string opt_f5(const Json& x) { return x.is_null() ? std::string("–") : f5z(x); }
+
+// The extension beyond the paper (reproduction.hpp, zero_end_acceleration_extension): the
+// example solved again with zero end accelerations, beside its own motion.
+std::string zero_end_acceleration_section(const Json& x) {
+  const std::string name = x["example"].get<std::string>();
+  const Json& o = x["original"];
+  const Json& z = x["zero_end_accelerations"];
+  std::ostringstream r;
+  r << "## Extension beyond the paper: " << name << " with zero end accelerations\n\n"
+    << "*This section is not a reproduction: the paper constrains only the end poses and "
+       "velocities.* Its construction (Theorem 5.1) fixes the first two and the last two control "
+       "poses, and the end accelerations are whatever the remaining control poses give. Here "
+    << name
+    << " is solved again with the same poses and velocities and, in addition, zero acceleration "
+       "a = 0 of the reference point and zero angular acceleration α = dΩ/dt = 0 at both ends "
+       "(derivatives with respect to the motion parameter): the third control pose from each end "
+       "comes from the closed form past Theorem 5.1 (`fitting/end_construction.hpp`, derived in "
+       "`papers/mullineux2018/acceleration.md`), and the "
+       "degree is the default one, which counts the accelerations ("
+    << o["degree"].get<int>() << " → " << z["degree"].get<int>()
+    << "). Since d|v|/dt = v·a/|v| and d|Ω|/dt = Ω·α/|Ω|, the speed and the angular speed then "
+       "leave their start values and reach their end values with zero slope: a smooth start and "
+       "stop. Everything is measured with the exact kinematics (`motion/kinematics.hpp`).\n\n"
+    << "| | " << name << " (the paper's motion) | with a = α = 0 at the ends |\n|---|---|---|\n"
+    << "| degree | " << o["degree"].get<int>() << " | " << z["degree"].get<int>() << " |\n";
+  for (const char* end : {"t0", "t1"}) {
+    const std::string t = std::string(end) == "t0" ? "0" : "1";
+    const Json& oe = o["end_accelerations"][end];
+    const Json& ze = z["end_accelerations"][end];
+    r << "| a(" << t << ") | " << v5z(oe["acceleration"]) << " | " << v5z(ze["acceleration"])
+      << " |\n"
+      << "| α(" << t << ") | " << v5z(oe["angular_acceleration"]) << " | "
+      << v5z(ze["angular_acceleration"]) << " |\n"
+      << "| d\\|v\\|/dt, d\\|Ω\\|/dt at t = " << t << " | " << opt_f5(o["end_slopes"][end]["speed"])
+      << ", " << opt_f5(o["end_slopes"][end]["angular_speed"]) << " | "
+      << opt_f5(z["end_slopes"][end]["speed"]) << ", "
+      << opt_f5(z["end_slopes"][end]["angular_speed"]) << " |\n";
+  }
+  const Json& w = x["worst_end_acceleration"];
+  auto peak = [](const Json& p) {
+    return fmt::format("{} (t = {:.3f})", f5(p["value"].get<double>()), p["t"].get<double>() + 0.0);
+  };
+  auto misses = [](const Json& res) {
+    std::string s = g3(res["position"]) + " / " + g3(res["rotation_rad"]) + " / " +
+                    g3(res["velocity"]) + " / " + g3(res["angular_velocity"]);
+    return s + (res.contains("acceleration")
+                    ? " / " + g3(res["acceleration"]) + " / " + g3(res["angular_acceleration"])
+                    : std::string(" / – / –"));
+  };
+  r << "| largest \\|a\\|, \\|α\\| at the ends | " << g3(w["original"]["acceleration"]) << ", "
+    << g3(w["original"]["angular_acceleration"]) << " | "
+    << g3(w["zero_end_accelerations"]["acceleration"]) << ", "
+    << g3(w["zero_end_accelerations"]["angular_acceleration"]) << " |\n"
+    << "| peak speed max \\|v\\| | " << peak(o["peak_speed"]) << " | " << peak(z["peak_speed"])
+    << " |\n"
+    << "| peak angular speed max \\|Ω\\| | " << peak(o["peak_angular_speed"]) << " | "
+    << peak(z["peak_angular_speed"]) << " |\n"
+    << "| covariant-acceleration energy | " << fmt::format("{:.5g}", o["energy_acc"].get<double>())
+    << " | " << fmt::format("{:.5g}", z["energy_acc"].get<double>()) << " |\n"
+    << "| path length of the reference point | " << f3(o["path_length"]) << " | "
+    << f3(z["path_length"]) << " |\n"
+    << "| worst miss of the constraints (r / rot / v / Ω / a / α) | " << misses(o["residuals"])
+    << " | " << misses(z["residuals"]) << " |\n\n"
+    << "The peaks are the maxima over the domain (a grid refined by golden-section search, "
+       "`motion/metrics.hpp`), the energy is that of the tables \"Every comparison method\" for "
+       "the example's body, and the misses are Euclidean norms (the rotation as an angle in "
+       "radians) at the constrained parameters. Control poses of the motion with zero end "
+       "accelerations:\n\n"
+    << "| pose | 1 | εe01 | εe02 | εe03 | e12 | e13 | e23 | εω |\n"
+       "|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < z["control_poses"].size(); ++i) {
+    r << "| S" << i;
+    for (const Json& c : z["control_poses"][i]) r << " | " << f6(c.get<double>());
+    r << " |\n";
+  }
+  r << "\n![" << name << " with zero end accelerations](figures/"
+    << x["figure"].get<std::string>() << ")\n\n"
+    << "*Figure: speed |v(t)| of the reference point and angular speed |Ω(t)| of " << name
+    << " (the paper's motion, degree " << o["degree"].get<int>()
+    << ") and of the same constraints with zero end accelerations (degree "
+    << z["degree"].get<int>() << "), at " << x["t"].size()
+    << " parameters (`results.json`, \"extensions\"; generated by `g4motion reproduce "
+       "--figures`, `scripts/figures.py`).*\n";
   return r.str();
 }
 
@@ -464,6 +561,10 @@ std::string reproduction_report(const Json& results, const ReportData& data,
        "reference point and the rotation angle between the motion's and the constraint's pose at "
        "each "
        "constrained parameter.\n";
+  if (results.contains("extensions") && results["extensions"].is_object())
+    for (auto it = results["extensions"].begin(); it != results["extensions"].end(); ++it)
+      if (it.key() == kZeroEndAccelerationKey)
+        r << "\n" << zero_end_acceleration_section(it.value());
   return r.str();
 }
 

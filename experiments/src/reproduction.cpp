@@ -24,6 +24,7 @@
 #include "g4motion/motion/finite_difference.hpp"
 #include "g4motion/motion/kinematics.hpp"
 #include "g4motion/motion/matrix_blend.hpp"
+#include "g4motion/motion/metrics.hpp"
 #include "g4motion/motion/path_metrics.hpp"
 #include "g4motion/motion/slerp.hpp"
 
@@ -266,7 +267,129 @@ Json body_json(const Body& b) {
 // The methods whose sampled paths the figures draw beside the three of the comparison section.
 constexpr const char* kFigureMethods[] = {"belta_kumar", "zefran_kumar"};
 
+// ---- the extension: zero end accelerations --------------------------------------------------
+
+// One motion of the extension, measured exactly (motion/kinematics.hpp, motion/metrics.hpp): its
+// degree and control poses, its end accelerations, |v| and |Ω| at the parameters `ts`, their
+// maxima, its misses of the spec's constraints, its energy for the spec's body and path length.
+Json extension_motion_json(const io::SolveSpec& spec, const io::MotionFile& file,
+                           const std::vector<double>& ts) {
+  const BezierMotion<double> bez(file.control_poses, file.t0, file.t1);
+  const V3 ref = spec.reference_point;
+  Json m = Json::object();
+  m["degree"] = file.degree;
+  Json cp = Json::array();
+  for (const auto& p : file.control_poses) cp.push_back(pose_json(p));
+  m["control_poses"] = cp;
+  Json ends = Json::object();
+  for (int i = 0; i < 2; ++i) {
+    const Kinematics<double> k = kinematics(bez, i == 0 ? file.t0 : file.t1, ref);
+    ends[i == 0 ? "t0" : "t1"] = {{"acceleration", vec(k.acceleration)},
+                                  {"angular_acceleration", vec(k.angular_acceleration_world)}};
+  }
+  m["end_accelerations"] = ends;
+  // The slopes of |v| and |Ω| at the ends: d|v|/dt = v·a/|v|, d|Ω|/dt = Ω·α/|Ω| (null where the
+  // speed is zero and |v| has no derivative).
+  Json slopes = Json::object();
+  for (int i = 0; i < 2; ++i) {
+    const Kinematics<double> k = kinematics(bez, i == 0 ? file.t0 : file.t1, ref);
+    const double v = k.velocity.norm(), w = k.angular_velocity_world.norm();
+    slopes[i == 0 ? "t0" : "t1"] = {
+        {"speed", v > 0 ? Json(k.velocity.dot(k.acceleration) / v) : Json()},
+        {"angular_speed",
+         w > 0 ? Json(k.angular_velocity_world.dot(k.angular_acceleration_world) / w) : Json()}};
+  }
+  m["end_slopes"] = slopes;
+  Json speed = Json::array(), angular_speed = Json::array();
+  for (double t : ts) {
+    const Kinematics<double> k = kinematics(bez, t, ref);
+    speed.push_back(k.velocity.norm());
+    angular_speed.push_back(k.angular_velocity_world.norm());
+  }
+  m["speed"] = speed;
+  m["angular_speed"] = angular_speed;
+  const Extremum<double> vmax = max_speed(bez, ref), wmax = max_angular_speed(bez);
+  m["peak_speed"] = {{"t", vmax.t}, {"value", vmax.value}};
+  m["peak_angular_speed"] = {{"t", wmax.t}, {"value", wmax.value}};
+  // The worst miss of each kind of constraint (Euclidean norms; the rotation as an angle).
+  double dr = 0, drot = 0, dv = 0, dw = 0, da = 0, dalpha = 0;
+  bool any_rate = false;
+  for (const fitting::PoseConstraint& c : spec.poses) {
+    const Kinematics<double> k = kinematics(bez, c.t, ref);
+    dr = std::max(dr, (k.position - c.pose.transform_point(ref)).norm());
+    drot = std::max(drot, rotation_angle_between_poses(k.pose, c.pose));
+    if (c.twist) {
+      dv = std::max(dv, (k.velocity - c.twist->velocity).norm());
+      dw = std::max(dw, (k.angular_velocity_world - c.twist->angular_velocity).norm());
+    }
+    if (c.rate) {
+      any_rate = true;
+      da = std::max(da, (k.acceleration - c.rate->acceleration).norm());
+      dalpha = std::max(dalpha,
+                        (k.angular_acceleration_world - c.rate->angular_acceleration).norm());
+    }
+  }
+  Json res = {{"position", dr}, {"rotation_rad", drot}, {"velocity", dv}, {"angular_velocity", dw}};
+  if (any_rate) {
+    res["acceleration"] = da;
+    res["angular_acceleration"] = dalpha;
+  }
+  m["residuals"] = res;
+  m["energy_acc"] = covariant_acceleration_energy(bez, io::body_or_default(spec));
+  m["path_length"] = path_length(bez, ref, file.t0, file.t1, kPathLengthSamples);
+  return m;
+}
+
+// The largest |a| and |α| at the two ends of an extension_motion_json.
+Json worst_end_acceleration_json(const Json& m) {
+  double a = 0, alpha = 0;
+  for (const char* end : {"t0", "t1"}) {
+    a = std::max(a, json_v3(m["end_accelerations"][end]["acceleration"]).norm());
+    alpha = std::max(alpha, json_v3(m["end_accelerations"][end]["angular_acceleration"]).norm());
+  }
+  return {{"acceleration", a}, {"angular_acceleration", alpha}};
+}
+
 }  // namespace
+
+Json zero_end_acceleration_extension(const Json& e, const std::string& ptr) {
+  if (!e.is_object()) throw InputError(ptr, "must be an object");
+  const Json spec_json = example_solve_spec(e);
+  const io::SolveSpec spec = parse_spec_at(spec_json, ptr);
+  const io::MotionFile file = solve_spec(spec, ptr);
+  // The same constraints plus a = 0 and α = 0 at both ends; the degree is the default one (it
+  // counts the accelerations: minimal_bezier_degree).
+  Json zero_json = spec_json;
+  zero_json.erase("degree");
+  const Json zero3 = Json::array({0.0, 0.0, 0.0});
+  const Json added = {{"acceleration", zero3}, {"angular_acceleration", zero3}};
+  Json& poses = zero_json["poses"];
+  for (Json* p : {&poses.front(), &poses.back()})
+    for (auto it = added.begin(); it != added.end(); ++it) (*p)[it.key()] = it.value();
+  io::SolveSpec zero_spec;
+  io::MotionFile zero_file;
+  try {
+    zero_spec = io::parse_spec(zero_json);
+    zero_file = io::solve(zero_spec);
+  } catch (const io::InputError& err) {
+    throw InputError(ptr + err.pointer(),
+                     "the example with zero end accelerations (the report's extension): " +
+                         err.message());
+  }
+  std::vector<double> ts;
+  for (int i = 0; i < kPathPlotSamples; ++i)
+    ts.push_back(file.t0 + (file.t1 - file.t0) * i / (kPathPlotSamples - 1));
+  Json out = Json::object();
+  out["figure"] = kZeroEndAccelerationFigure;
+  out["added_constraints"] = {{"first_pose", added}, {"last_pose", added}, {"degree", "default"}};
+  out["t"] = ts;
+  out["original"] = extension_motion_json(spec, file, ts);
+  out["zero_end_accelerations"] = extension_motion_json(zero_spec, zero_file, ts);
+  out["worst_end_acceleration"] = {
+      {"original", worst_end_acceleration_json(out["original"])},
+      {"zero_end_accelerations", worst_end_acceleration_json(out["zero_end_accelerations"])}};
+  return out;
+}
 
 Json example_solve_spec(const Json& e) {
   Json spec = Json::object();
@@ -574,6 +697,15 @@ ReproductionResult reproduce_examples(const Json& doc, const std::string& exampl
   for (auto it = doc["examples"].begin(); it != doc["examples"].end(); ++it)
     results["examples"][it.key()] =
         reproduce_example(it.value(), "/examples/" + io::escape_pointer(it.key()));
+  // The extension beyond the paper (reproduction.hpp), for the example it is about.
+  results["extensions"] = Json::object();
+  if (doc["examples"].contains(kZeroEndAccelerationExample)) {
+    const std::string name = kZeroEndAccelerationExample;
+    Json ext = zero_end_acceleration_extension(doc["examples"][name],
+                                               "/examples/" + io::escape_pointer(name));
+    ext["example"] = name;
+    results["extensions"][kZeroEndAccelerationKey] = std::move(ext);
+  }
   std::string where;
   if (io::find_non_finite(results, where))
     throw InputError("", "a computed value is not finite (" + where + ")");

@@ -67,6 +67,16 @@ std::vector<std::string> run_figures_script(const std::string& script,
                         "; nothing written");
     pngs.push_back(name + ".png");
   }
+  // The figures of the extensions beyond the paper (each names its own file).
+  if (results.contains("extensions"))
+    for (const auto& [key, ext] : results["extensions"].items()) {
+      if (!ext.contains("figure") || !ext["figure"].is_string()) continue;
+      const std::string png = ext["figure"].get<std::string>();
+      if (!fs::exists(fs::path(figures_dir) / png))
+        throw io::IoError("the figures script did not write " + png + " (extension " + key +
+                          "); nothing written");
+      pngs.push_back(png);
+    }
   return pngs;
 }
 

@@ -4,23 +4,29 @@
 // variants and the report notes come from the examples document (no example is special by name),
 // the placeholder substitution, every new key of the document is validated with a JSON pointer, and
 // the comparison methods of `g4motion compare` run on each example with their metrics (the
-// optimum least, the energies those of the motions).
+// optimum least, the energies those of the motions); the extension beyond the paper (example 1 with
+// zero end accelerations) meets its constraints by the exact kinematics.
 #include "g4motion/experiments/reproduction.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "g4motion/experiments/compare.hpp"
 #include "g4motion/experiments/report.hpp"
+#include "g4motion/fitting/interpolation.hpp"
 #include "g4motion/io/errors.hpp"
 #include "g4motion/io/files.hpp"
 #include "g4motion/io/spec.hpp"
 #include "g4motion/motion/bezier.hpp"
+#include "g4motion/motion/kinematics.hpp"
 #include "g4motion/motion/metrics.hpp"
 
 namespace g4motion::experiments {
@@ -185,6 +191,140 @@ TEST(Reproduction, EveryComparisonMethodRunsAndTheOptimumHasTheLeastEnergy) {
   EXPECT_NE(reproduction().report.find("### Every comparison method"), std::string::npos);
 }
 
+std::vector<Pose<double>> poses_of(const Json& a) {
+  std::vector<Pose<double>> out;
+  for (const Json& p : a) {
+    Pose<double> q;
+    for (int k = 0; k < 8; ++k) q[k] = p[static_cast<std::size_t>(k)].get<double>();
+    out.push_back(q);
+  }
+  return out;
+}
+Vector3<double> v3_of(const Json& a) {
+  return {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
+}
+
+// The extension beyond the paper: example 1 with zero end accelerations. Its motion (rebuilt from
+// results.json's control poses) meets example 1's poses and velocities and has a = α = 0 at both
+// ends by its exact kinematics, at the degree minimal_bezier_degree gives for those constraints;
+// the paper's own motion has clearly non-zero end accelerations (so the section shows a change);
+// the recorded samples, slopes and peaks are those of the two motions.
+TEST(Reproduction, ZeroEndAccelerationExtensionMeetsEveryConstraintAndChangesTheEnds) {
+  const Json& results = reproduction().results;
+  ASSERT_TRUE(results["extensions"].contains("zero_end_accelerations"));
+  const Json& x = results["extensions"]["zero_end_accelerations"];
+  EXPECT_EQ(x["example"], "example1");
+  EXPECT_EQ(x["figure"], "example1_accelerations.png");
+  const Json& ex1 = results["examples"]["example1"];
+  const io::SolveSpec spec =
+      io::parse_spec(example_solve_spec(examples_doc()["examples"]["example1"]));
+  ASSERT_EQ(spec.poses.size(), 2u);
+  const Vector3<double> ref = spec.reference_point;
+  const double t0 = ex1["domain"][0].get<double>(), t1 = ex1["domain"][1].get<double>();
+
+  // The original is the example's motion; the new one has the default degree for the
+  // constraints with zero accelerations added (counted: 1 + 2 twists + 2 accelerations = 5).
+  EXPECT_EQ(x["original"]["control_poses"], ex1["control_poses"]);
+  EXPECT_EQ(x["original"]["degree"], ex1["degree"]);
+  std::vector<fitting::PoseConstraint> zero = spec.poses;
+  for (fitting::PoseConstraint& c : zero) c.rate = fitting::TwistRate{};
+  const int degree = fitting::minimal_bezier_degree(zero);
+  EXPECT_GE(degree, 5);
+  EXPECT_EQ(x["zero_end_accelerations"]["degree"].get<int>(), degree);
+  const BezierMotion<double> orig(poses_of(ex1["control_poses"]), t0, t1);
+  const BezierMotion<double> smooth(poses_of(x["zero_end_accelerations"]["control_poses"]), t0, t1);
+  ASSERT_EQ(static_cast<int>(smooth.control_poses().size()), degree + 1);
+
+  // The original motion's end accelerations: non-zero, and what results.json records.
+  double orig_a = 0, orig_alpha = 0;
+  for (int i = 0; i < 2; ++i) {
+    const char* end = i == 0 ? "t0" : "t1";
+    const Kinematics<double> k = kinematics(orig, i == 0 ? t0 : t1, ref);
+    const Json& rec = x["original"]["end_accelerations"][end];
+    EXPECT_LE((v3_of(rec["acceleration"]) - k.acceleration).norm(), 1e-12 * k.acceleration.norm());
+    EXPECT_LE((v3_of(rec["angular_acceleration"]) - k.angular_acceleration_world).norm(),
+              1e-12 * k.angular_acceleration_world.norm());
+    EXPECT_GT(k.acceleration.norm(), 1.0) << end;
+    EXPECT_GT(k.angular_acceleration_world.norm(), 1.0) << end;
+    orig_a = std::max(orig_a, k.acceleration.norm());
+    orig_alpha = std::max(orig_alpha, k.angular_acceleration_world.norm());
+  }
+  EXPECT_DOUBLE_EQ(x["worst_end_acceleration"]["original"]["acceleration"].get<double>(), orig_a);
+
+  // The new motion meets the poses and velocities and has zero end accelerations (1e-9 relative:
+  // to the pose's scale, the velocities, and the original motion's end accelerations).
+  for (int i = 0; i < 2; ++i) {
+    const fitting::PoseConstraint& c = spec.poses[static_cast<std::size_t>(i)];
+    ASSERT_TRUE(c.twist.has_value());
+    const Kinematics<double> k = kinematics(smooth, c.t, ref);
+    const Vector3<double> r = c.pose.transform_point(ref);
+    EXPECT_LE((k.position - r).norm(), 1e-9 * (1 + r.norm())) << i;
+    EXPECT_LE(rotation_angle_between_poses(k.pose, c.pose), 1e-9) << i;
+    EXPECT_LE((k.velocity - c.twist->velocity).norm(), 1e-9 * c.twist->velocity.norm()) << i;
+    EXPECT_LE((k.angular_velocity_world - c.twist->angular_velocity).norm(),
+              1e-9 * c.twist->angular_velocity.norm()) << i;
+    EXPECT_LE(k.acceleration.norm(), 1e-9 * orig_a) << i;
+    EXPECT_LE(k.angular_acceleration_world.norm(), 1e-9 * orig_alpha) << i;
+    // Hence the speed profiles start and stop flat (the recorded slopes).
+    const Json& slope = x["zero_end_accelerations"]["end_slopes"][i == 0 ? "t0" : "t1"];
+    EXPECT_LE(std::abs(slope["speed"].get<double>()), 1e-9 * orig_a) << i;
+    EXPECT_LE(std::abs(slope["angular_speed"].get<double>()), 1e-9 * orig_alpha) << i;
+  }
+  EXPECT_LE(x["worst_end_acceleration"]["zero_end_accelerations"]["acceleration"].get<double>(),
+            1e-9 * orig_a);
+  EXPECT_LE(x["zero_end_accelerations"]["residuals"]["acceleration"].get<double>(), 1e-9 * orig_a);
+
+  // The samples: 101 parameters, |v| and |Ω| of each motion there, the same end values for both
+  // (the end velocities are kept), and peaks no lower than any sample.
+  ASSERT_EQ(x["t"].size(), 101u);
+  for (const auto& [key, motion] :
+       {std::pair<const char*, const BezierMotion<double>*>{"original", &orig},
+        std::pair<const char*, const BezierMotion<double>*>{"zero_end_accelerations", &smooth}}) {
+    const Json& m = x[key];
+    ASSERT_EQ(m["speed"].size(), 101u) << key;
+    ASSERT_EQ(m["angular_speed"].size(), 101u) << key;
+    double vmax = 0, wmax = 0;
+    for (std::size_t i = 0; i < 101; ++i) {
+      const double t = x["t"][i].get<double>();
+      EXPECT_NEAR(t, t0 + (t1 - t0) * static_cast<double>(i) / 100, 1e-15);
+      const Kinematics<double> k = kinematics(*motion, t, ref);
+      const double v = m["speed"][i].get<double>(), w = m["angular_speed"][i].get<double>();
+      EXPECT_NEAR(v, k.velocity.norm(), 1e-12 * (1 + v)) << key << " " << i;
+      EXPECT_NEAR(w, k.angular_velocity_world.norm(), 1e-12 * (1 + w)) << key << " " << i;
+      vmax = std::max(vmax, v);
+      wmax = std::max(wmax, w);
+    }
+    EXPECT_NEAR(m["speed"][0].get<double>(), std::sqrt(3.0), 1e-9) << key;
+    EXPECT_NEAR(m["speed"][100].get<double>(), std::sqrt(35.0), 1e-9) << key;
+    EXPECT_NEAR(m["angular_speed"][0].get<double>(), std::sqrt(14.0), 1e-9) << key;
+    EXPECT_NEAR(m["angular_speed"][100].get<double>(), std::sqrt(6.0), 1e-9) << key;
+    const Json& pv = m["peak_speed"];
+    const Json& pw = m["peak_angular_speed"];
+    EXPECT_GE(pv["value"].get<double>(), vmax - 1e-12) << key;
+    EXPECT_GE(pw["value"].get<double>(), wmax - 1e-12) << key;
+    EXPECT_NEAR(pv["value"].get<double>(),
+                kinematics(*motion, pv["t"].get<double>(), ref).velocity.norm(), 1e-12 * vmax);
+    EXPECT_NEAR(pw["value"].get<double>(),
+                kinematics(*motion, pw["t"].get<double>(), ref).angular_velocity_world.norm(),
+                1e-12 * wmax);
+  }
+  // The two motions differ (the accelerations changed the interior, not only the ends).
+  double biggest_change = 0;
+  for (std::size_t i = 0; i < 101; ++i)
+    biggest_change = std::max(biggest_change,
+                              std::abs(x["original"]["speed"][i].get<double>() -
+                                       x["zero_end_accelerations"]["speed"][i].get<double>()));
+  EXPECT_GT(biggest_change, 0.1);
+
+  // The report's section, marked as an extension, with its figure.
+  const std::string& report = reproduction().report;
+  EXPECT_NE(report.find("## Extension beyond the paper: example1 with zero end accelerations"),
+            std::string::npos);
+  EXPECT_NE(report.find("This section is not a reproduction"), std::string::npos);
+  EXPECT_NE(report.find("(figures/example1_accelerations.png)"), std::string::npos);
+  EXPECT_NE(report.find("| degree | 3 | " + std::to_string(degree) + " |"), std::string::npos);
+}
+
 TEST(Reproduction, TheFiguresScriptsAreFoundFromAnyWorkingDirectory) {
   // Without G4MOTION_SOURCE_DIR and from a directory that has no scripts/, the scripts are found
   // (here: in the source tree the library was built from).
@@ -238,6 +378,9 @@ TEST(Reproduction, AUsersExampleGetsNoClaimAboutThePaperAndItsOwnAngleUnit) {
   EXPECT_NE(r.report.find("gives no printed control poses"), std::string::npos);
   EXPECT_EQ(r.report.find("Section 6 says"), std::string::npos);
   EXPECT_EQ(r.report.find("visually"), std::string::npos);
+  // The extension is about the paper's example 1, which this document does not have.
+  EXPECT_TRUE(r.results["extensions"].empty());
+  EXPECT_EQ(r.report.find("Extension beyond the paper"), std::string::npos);
 }
 
 TEST(Reproduction, TheReadySpecsAreTheExamplesSolveSpecs) {

@@ -25,7 +25,9 @@
 //   "errata_fd_deviations"   the worst finite-difference deviations conventions.md reports for the
 //                            example, {"forward_backward": x, "three_point": x, "central": x}
 //                            (any of them), which the report compares with the measured ones.
-// No example is treated specially by its name.
+// No example is treated specially by its name, except by the one extension of the report beyond
+// the paper (zero_end_acceleration_extension below), which is about the paper's example 1 and is
+// left out for a document without an example of that name.
 #pragma once
 
 #include <optional>
@@ -46,7 +48,9 @@ struct ReproductionResult {
 };
 
 /// Reproduces every example of `examples_doc` (the parsed examples file; `examples_path` is only
-/// named in the output) and writes the report. Throws io::InputError for an invalid document
+/// named in the output) and writes the report. results.json's "extensions" holds what goes
+/// beyond the paper: zero_end_acceleration_extension() of kZeroEndAccelerationExample when the
+/// document has that example (empty otherwise). Throws io::InputError for an invalid document
 /// (pointer into it) or a non-finite computed value.
 ReproductionResult reproduce_examples(const io::Json& examples_doc,
                                       const std::string& examples_path);
@@ -62,6 +66,42 @@ io::Json reproduce_example(const io::Json& example, const std::string& pointer);
 /// The solve spec an example is made of: its solve keys only ("motion": "bezier" added; the keys
 /// listed in the file comment left out).
 io::Json example_solve_spec(const io::Json& example);
+
+// ---- the extension beyond the paper: example 1 with zero end accelerations ---------------------
+
+/// The example the extension solves again (the paper's example 1).
+inline constexpr const char* kZeroEndAccelerationExample = "example1";
+/// The key of the extension below results.json's "extensions".
+inline constexpr const char* kZeroEndAccelerationKey = "zero_end_accelerations";
+/// The figure scripts/figures.py draws for it (in the package's figures/).
+inline constexpr const char* kZeroEndAccelerationFigure = "example1_accelerations.png";
+
+/// Not a reproduction: the example (an EXAMPLE of the examples document, at `pointer`) solved
+/// again with zero end accelerations — acceleration a = 0 and angular acceleration α = dΩ/dt = 0
+/// (fitting::TwistRate) added at its first and last pose, every other constraint the same, and the
+/// degree left to the default (fitting::minimal_bezier_degree, which counts the accelerations) —
+/// beside the example's own motion (its solve spec as given). The end accelerations of a Bézier
+/// motion are set by its first three and last three control poses; the paper's construction
+/// (Theorem 5.1) fixes two at each end, and the third here comes from the closed form past it
+/// (fitting/end_construction.hpp, papers/mullineux2018/acceleration.md). Returns the entry
+/// results.json's "extensions"/kZeroEndAccelerationKey holds (where reproduce_examples adds
+/// "example", the example's name):
+///   "figure" (kZeroEndAccelerationFigure), "added_constraints";
+///   "t": kPathPlotSamples equally spaced parameters of the domain;
+///   "original", "zero_end_accelerations": each {"degree", "control_poses",
+///     "end_accelerations" {"t0"/"t1": {"acceleration", "angular_acceleration"}} (exact
+///     kinematics, motion/kinematics.hpp), "end_slopes" {"t0"/"t1": {"speed": d|v|/dt = v·a/|v|,
+///     "angular_speed": d|Ω|/dt = Ω·α/|Ω|}} (null at a zero speed), "speed" and "angular_speed"
+///     (|v(t)| of the reference point and |Ω(t)| at "t"), "peak_speed" and "peak_angular_speed"
+///     ({"t", "value"}, motion/metrics.hpp's refined maxima), "residuals" (the worst miss of each
+///     kind of constraint of the solve: "position", "rotation_rad", "velocity",
+///     "angular_velocity" and, where constrained, "acceleration", "angular_acceleration", all
+///     Euclidean norms), "energy_acc" (the covariant-acceleration energy for the example's
+///     body), "path_length"};
+///   "worst_end_acceleration": {"original", "zero_end_accelerations"}, each {"acceleration",
+///     "angular_acceleration"}: the largest |a| and |α| at the two ends.
+/// Throws io::InputError (pointer into the example) if it cannot be solved.
+io::Json zero_end_acceleration_extension(const io::Json& example, const std::string& pointer);
 
 /// The text of results.json (indent 1, a final newline).
 std::string results_text(const io::Json& results);
@@ -82,7 +122,8 @@ std::string default_figures_script();
 void check_figures_prerequisites(const std::string& script);
 
 /// Runs `/usr/bin/python3 SCRIPT RESULTS_JSON FIGURES_DIR`; io::IoError if it fails or did not
-/// write FIGURES_DIR/NAME.png for every example NAME of `results`. Returns the file names.
+/// write FIGURES_DIR/NAME.png for every example NAME of `results` and the "figure" of every entry
+/// of its "extensions". Returns the file names.
 std::vector<std::string> run_figures_script(const std::string& script,
                                             const std::string& results_json,
                                             const std::string& figures_dir,
