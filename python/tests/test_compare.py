@@ -44,13 +44,6 @@ def spec3():
     return load_spec("example3")
 
 
-def with_interior_velocity(spec):
-    s = copy.deepcopy(spec)
-    s["poses"][1]["velocity"] = [1.0, 2.0, 3.0]
-    s["poses"][1]["angular_velocity"] = [0.1, 0.0, 0.0]
-    return s
-
-
 def test_the_registry():
     names = [name for name, _ in g4motion.methods()]
     assert names[0] == "g4_bezier" and "zefran_kumar" in names
@@ -153,14 +146,18 @@ def test_unknown_method_names_the_known_ones(spec1):
 
 
 def test_unmet_constraints_raise_what_solve_raises(spec3):
-    spec = with_interior_velocity(spec3)
+    # A start |Ω| that no B-spline on these parameters meets (|Ω| ≥ 2d/(knot interval) for
+    # every degree its three poses allow).
+    spec = copy.deepcopy(spec3)
     spec["motion"] = "bspline"
+    spec.pop("degree", None)
+    spec["poses"][0]["angular_velocity"] = [0.0, 0.0, 40.0]
     with pytest.raises(g4motion.UnmetConstraintError) as mine:
         g4motion.method_motion(spec, "g4_bspline")
-    # solve() refuses the same interior velocity of a B-spline spec at the same pointer.
+    # solve() refuses the same B-spline spec at the same pointer.
     with pytest.raises(g4motion.UnmetConstraintError) as solved:
         g4motion.solve(spec)
-    assert mine.value.pointer == solved.value.pointer == "/poses/1/velocity"
+    assert mine.value.pointer == solved.value.pointer == "/poses/0/angular_velocity"
     # |Ω| beyond an end's bound: InfeasibleEndError at that angular velocity, as from solve().
     fast = copy.deepcopy(spec3)
     fast["poses"][0]["angular_velocity"] = [300.0, 0.0, 0.0]
@@ -209,12 +206,15 @@ def test_compare_against_the_optimum(spec1):
 
 
 def test_a_failing_method_gives_a_row(spec3):
-    rows = g4motion.compare(with_interior_velocity(spec3), ["g4_bspline", "g4_bezier"], name="interior")
+    fast = copy.deepcopy(spec3)
+    fast.pop("degree", None)
+    fast["poses"][0]["angular_velocity"] = [0.0, 0.0, 40.0]  # beyond every B-spline degree here
+    rows = g4motion.compare(fast, ["g4_bspline", "g4_bezier"], name="fast_start")
     bs, bz = rows
     assert bs["method"] == "g4_bspline" and not bs["ok"] and not bs["meets_constraints"]
-    assert "interior" in bs["reason"]
+    assert "Omega" in bs["reason"]
     assert bs["energy_acc"] is None and bs["energy_ratio"] is None
-    assert bz["ok"] and bz["meets_constraints"] and bz["problem"] == "interior"
+    assert bz["ok"] and bz["meets_constraints"] and bz["problem"] == "fast_start"
 
 
 def test_default_methods_and_profiles(spec3):
