@@ -87,67 +87,42 @@ namespace {
 
 using K = ConstraintError::Kind;
 
-// A banded matrix with kl sub- and ku super-diagonals, row-major band storage.
+// A banded matrix with kl sub- and ku super-diagonals, row-major; for pivoting with room for the
+// kl extra super-diagonals that row interchanges fill in (as LAPACK's dgbtrf): row i holds
+// columns i − kl .. i + ku (+ kl). n (kl + ku + 1) doubles, or n (2kl + ku + 1).
 struct Band {
   std::size_t n, kl, ku, w;
+  bool pivoting;
   std::vector<double> a;
-  Band(std::size_t n_, std::size_t kl_, std::size_t ku_)
-      : n(n_), kl(kl_), ku(ku_), w(kl_ + ku_ + 1), a(n_ * (kl_ + ku_ + 1), 0.0) {}
+  Band(std::size_t n_, std::size_t kl_, std::size_t ku_, bool pivoting_)
+      : n(n_),
+        kl(kl_),
+        ku(ku_),
+        w((pivoting_ ? 2 * kl_ : kl_) + ku_ + 1),
+        pivoting(pivoting_),
+        a(n_ * w, 0.0) {}
   double& at(std::size_t i, std::size_t j) { return a[i * w + (j + kl - i)]; }
 };
 
-// LU without pivoting, solving in place for 8 right-hand sides stored as poses. Used only for the
-// collocation matrix of values (no derivative rows), which is totally positive (Karlin; de Boor,
-// A Practical Guide to Splines, XIII): Gaussian elimination without pivoting is then stable
-// (de Boor & Pinkus 1977).
+// Banded LU, solving in place for 8 right-hand sides stored as poses: O(n kl (kl + ku)) time.
+// With m.pivoting, row interchanges within the kl rows below the diagonal (as LAPACK's dgbsv):
+// with derivative rows the collocation matrix is no longer totally positive and elimination
+// without pivoting can meet a zero or tiny pivot (a value row and a derivative row at the same
+// parameter). Without it (value rows only: a submatrix of the collocation matrix N_j(t_k) at
+// increasing t_k, which is totally positive — Karlin; de Boor, A Practical Guide to Splines,
+// XIII — so elimination without pivoting is stable, de Boor & Pinkus 1977) the fill-in columns
+// stay zero and are not visited. Throws ConstraintError(singular) on a zero pivot.
 void band_solve(Band& m, std::vector<Pose<double>>& x, std::size_t offset) {
+  const bool pivoting = m.pivoting;
   const std::size_t n = m.n;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double piv = m.at(i, i);
-    if (!(std::abs(piv) > 0))
-      throw ConstraintError(ConstraintError::Kind::singular,
-                            "the B-spline interpolation system is singular");
-    const std::size_t rmax = std::min(n - 1, i + m.kl), cmax = std::min(n - 1, i + m.ku);
-    for (std::size_t r = i + 1; r <= rmax; ++r) {
-      const double f = m.at(r, i) / piv;
-      if (f == 0) continue;
-      for (std::size_t c = i + 1; c <= cmax; ++c) m.at(r, c) -= f * m.at(i, c);
-      x[offset + r] -= x[offset + i] * f;
-    }
-  }
-  for (std::size_t ii = n; ii-- > 0;) {
-    Pose<double> s = x[offset + ii];
-    const std::size_t cmax = std::min(n - 1, ii + m.ku);
-    for (std::size_t c = ii + 1; c <= cmax; ++c) s -= x[offset + c] * m.at(ii, c);
-    x[offset + ii] = s / m.at(ii, ii);
-  }
-}
-
-// A banded matrix with kl sub- and ku super-diagonals stored with room for the kl extra
-// super-diagonals that row interchanges fill in (as LAPACK's dgbtrf): row i holds columns
-// i − kl .. i + ku + kl. n (2kl + ku + 1) doubles.
-struct PivotBand {
-  std::size_t n, kl, ku, w;
-  std::vector<double> a;
-  PivotBand(std::size_t n_, std::size_t kl_, std::size_t ku_)
-      : n(n_), kl(kl_), ku(ku_), w(2 * kl_ + ku_ + 1), a(n_ * (2 * kl_ + ku_ + 1), 0.0) {}
-  double& at(std::size_t i, std::size_t j) { return a[i * w + (j + kl - i)]; }
-};
-
-// Banded LU with partial pivoting (row interchanges within the kl rows below the diagonal, as
-// LAPACK's dgbsv), solving in place for 8 right-hand sides stored as poses: O(n kl (kl + ku))
-// time. With derivative rows the collocation matrix is no longer totally positive and
-// elimination without pivoting can meet a zero or tiny pivot (a value row and a derivative row at
-// the same parameter), so pivoting is needed. Throws ConstraintError(singular) on a zero pivot.
-void pivot_band_solve(PivotBand& m, std::vector<Pose<double>>& x, std::size_t offset) {
-  const std::size_t n = m.n;
-  const std::size_t upper = m.ku + m.kl;  // the upper bandwidth of U
+  const std::size_t upper = pivoting ? m.ku + m.kl : m.ku;  // the upper bandwidth of U
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t rmax = std::min(n - 1, i + m.kl), cmax = std::min(n - 1, i + upper);
     std::size_t p = i;
     double best = std::abs(m.at(i, i));
-    for (std::size_t r = i + 1; r <= rmax; ++r)
-      if (std::abs(m.at(r, i)) > best) best = std::abs(m.at(r, i)), p = r;
+    if (pivoting)
+      for (std::size_t r = i + 1; r <= rmax; ++r)
+        if (std::abs(m.at(r, i)) > best) best = std::abs(m.at(r, i)), p = r;
     if (!(best > 0) || !std::isfinite(best))
       throw ConstraintError(K::singular,
                             "the B-spline interpolation system is singular (zero pivot in row " +
@@ -400,17 +375,10 @@ BSplineMotion<double> interpolate(std::span<const double> t, PoseOf pose_of, con
         }
       }
     };
-    if (!hermite) {
-      // Value rows only (also with end accelerations): a submatrix of the collocation matrix
-      // N_j(t_k) at increasing t_k, which is totally positive, so no pivoting is needed.
-      Band band(nu, kl, ku);
-      fill([&](std::size_t r, std::size_t c, double v) { band.at(r, c) = v; });
-      band_solve(band, cp, first_unknown);
-    } else {
-      PivotBand band(nu, kl, ku);
-      fill([&](std::size_t r, std::size_t c, double v) { band.at(r, c) = v; });
-      pivot_band_solve(band, cp, first_unknown);
-    }
+    // Value rows only (also with end accelerations): totally positive, no pivoting needed.
+    Band band(nu, kl, ku, hermite);
+    fill([&](std::size_t r, std::size_t c, double v) { band.at(r, c) = v; });
+    band_solve(band, cp, first_unknown);
     // With interior velocities or end accelerations (not in the original case, whose results
     // stay as they were): the solved control poses must meet every interior condition, to
     // kResidualTolerance of the data — 1 + |P_k| for S(t_k) = P_k, |P_k W_k| + |P_k|·max_j|N_j'(t_k)|

@@ -101,6 +101,29 @@ struct SecondEndResidual {
 
 }  // namespace
 
+namespace {
+
+// One unit pose fitted to a residual of 6 components (taken over by Ceres) by Levenberg–Marquardt
+// on PoseManifold from `initial` (normalized first).
+template <class Residual>
+EndFitResult fit_unit_pose(Residual* residual, const Pose<double>& initial) {
+  std::array<double, 8> x = initial.normalized().coefficients();
+  ceres::Problem problem;
+  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Residual, 6, 8>(residual), nullptr, x.data());
+  problem.SetManifold(x.data(), new PoseManifold);
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options(100), &problem, &summary);
+  EndFitResult r;
+  r.s1 = Pose<double>(x);
+  r.final_cost = summary.final_cost;
+  r.iterations = static_cast<int>(summary.iterations.size());
+  r.converged = summary.termination_type == ceres::CONVERGENCE;
+  r.brief_report = summary.BriefReport();
+  return r;
+}
+
+}  // namespace
+
 bool PoseManifold::Plus(const double* x, const double* delta, double* out) const {
   const Pose<double> s(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]);
   const Pose<double> r = s * g4motion::exp(bivector(delta));
@@ -144,41 +167,13 @@ bool PoseManifold::MinusJacobian(const double* x, double* jac) const {
 EndFitResult fit_end_control_pose(const Pose<double>& s0, const Vector3<double>& p,
                                   const Vector3<double>& v, const Vector3<double>& omega, double rate,
                                   const Pose<double>& initial) {
-  std::array<double, 8> x = initial.normalized().coefficients();
-  ceres::Problem problem;
-  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EndResidual, 6, 8>(
-                               new EndResidual{s0, p, v, omega, rate}),
-                           nullptr, x.data());
-  problem.SetManifold(x.data(), new PoseManifold);
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver_options(100), &problem, &summary);
-  EndFitResult r;
-  r.s1 = Pose<double>(x);
-  r.final_cost = summary.final_cost;
-  r.iterations = static_cast<int>(summary.iterations.size());
-  r.converged = summary.termination_type == ceres::CONVERGENCE;
-  r.brief_report = summary.BriefReport();
-  return r;
+  return fit_unit_pose(new EndResidual{s0, p, v, omega, rate}, initial);
 }
 
 EndFitResult fit_second_end_control_pose(const Pose<double>& s0, const Pose<double>& s1, const Vector3<double>& p,
                                          const Vector3<double>& a, const Vector3<double>& alpha, double rate,
                                          const SecondEndRates& second, const Pose<double>& initial) {
-  std::array<double, 8> x = initial.normalized().coefficients();
-  ceres::Problem problem;
-  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SecondEndResidual, 6, 8>(
-                               new SecondEndResidual{s0, s1, p, a, alpha, rate, second}),
-                           nullptr, x.data());
-  problem.SetManifold(x.data(), new PoseManifold);
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver_options(100), &problem, &summary);
-  EndFitResult r;
-  r.s1 = Pose<double>(x);
-  r.final_cost = summary.final_cost;
-  r.iterations = static_cast<int>(summary.iterations.size());
-  r.converged = summary.termination_type == ceres::CONVERGENCE;
-  r.brief_report = summary.BriefReport();
-  return r;
+  return fit_unit_pose(new SecondEndResidual{s0, s1, p, a, alpha, rate, second}, initial);
 }
 
 // ---- the energy fit ---------------------------------------------------------------------------

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include <Eigen/Dense>
@@ -57,6 +58,19 @@ struct Derivatives {
 Derivatives end_derivatives(const Pose<double>& s0, const Pose<double>& s1, const Pose<double>& s2, double rate,
                             const SecondEndRates& r) {
   return {(s1 - s0) * rate, (s2 - s1) * r.ahead - (s1 - s0) * r.behind};
+}
+
+// S1 by Theorem 5.1 and the unit S2 past it, or nothing where no unit S2 exists (|B_r| ≥ 1).
+struct StartPair {
+  Pose<double> s1, s2;
+};
+std::optional<StartPair> start_pair(const EndProblem& e) {
+  const Pose<double> s1 = end_control_pose(e.s0, e.p, e.v, e.omega, e.rate());
+  try {
+    return StartPair{s1, second_end_control_pose(e.s0, s1, e.p, e.v, e.omega, e.a, e.alpha, e.rate(), e.second())};
+  } catch (const InfeasibleSecondEndError&) {
+    return std::nullopt;
+  }
 }
 
 double scale_of(const EndProblem& e) {
@@ -127,13 +141,10 @@ TEST(SecondEndConstruction, LiteralLinearSolveAgreesAndTheFreeDirectionsAreS0Tim
   test::Rng rng(7);
   for (int trial = 0; trial < 200; ++trial) {
     const EndProblem e = draw(rng);
-    const Pose<double> s1 = end_control_pose(e.s0, e.p, e.v, e.omega, e.rate());
-    Pose<double> s2;
-    try {
-      s2 = second_end_control_pose(e.s0, s1, e.p, e.v, e.omega, e.a, e.alpha, e.rate(), e.second());
-    } catch (const InfeasibleSecondEndError&) {
-      continue;
-    }
+    const std::optional<StartPair> pair = start_pair(e);
+    if (!pair) continue;
+    const Pose<double>& s1 = pair->s1;
+    const Pose<double>& s2 = pair->s2;
     const AffineMap map = acceleration_map(e, s1);
     // Rank 6: the accelerations fix six directions of S2.
     Eigen::JacobiSVD<Eigen::Matrix<double, 6, 8>> svd(map.matrix);
@@ -194,12 +205,7 @@ TEST(SecondEndConstruction, IsExactInFiftyDigitArithmetic) {
   test::Rng rng(3);
   for (int trial = 0; trial < 20; ++trial) {
     const EndProblem e = draw(rng);
-    try {
-      (void)second_end_control_pose(e.s0, end_control_pose(e.s0, e.p, e.v, e.omega, e.rate()), e.p, e.v, e.omega,
-                                    e.a, e.alpha, e.rate(), e.second());
-    } catch (const InfeasibleSecondEndError&) {
-      continue;
-    }
+    if (!start_pair(e)) continue;
     const Pose<R> s0 = e.s0.cast<R>().normalized();
     const Vector3<R> p = e.p.cast<R>(), v = e.v.cast<R>(), w = e.omega.cast<R>(), a = e.a.cast<R>(),
                      al = e.alpha.cast<R>();
@@ -225,13 +231,10 @@ TEST(SecondEndConstruction, CeresFitFromAPerturbedStartAgrees) {
     EndProblem e = draw(rng);
     e.a *= 0.3;  // keep |B_r| moderate so that the positive root is the nearest one
     e.alpha *= 0.3;
-    const Pose<double> s1 = end_control_pose(e.s0, e.p, e.v, e.omega, e.rate());
-    Pose<double> s2;
-    try {
-      s2 = second_end_control_pose(e.s0, s1, e.p, e.v, e.omega, e.a, e.alpha, e.rate(), e.second());
-    } catch (const InfeasibleSecondEndError&) {
-      continue;
-    }
+    const std::optional<StartPair> pair = start_pair(e);
+    if (!pair) continue;
+    const Pose<double>& s1 = pair->s1;
+    const Pose<double>& s2 = pair->s2;
     Pose<double> start = s2;
     for (int i = 0; i < 8; ++i) start[i] += g(rng);
     const EndFitResult fit =
