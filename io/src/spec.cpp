@@ -41,10 +41,6 @@ bool has_rates(const SolveSpec& spec) {
   return std::any_of(spec.poses.begin(), spec.poses.end(), [](const auto& c) { return c.rate.has_value(); });
 }
 
-// Whether an error of the fitting layer is about the accelerations of its constraint rather than
-// its velocities (ConstraintError::about_acceleration).
-bool about_acceleration(const SolveSpec&, const fitting::ConstraintError& e) { return e.about_acceleration(); }
-
 // The spec's "body" (spec.hpp): a box or a mass with an inertia, validated by Body::validate, whose
 // message becomes an InputError at the field it is about.
 Body parse_body(const Json& b, const Vector3<double>& reference_point) {
@@ -302,20 +298,20 @@ MotionFile solve(const SolveSpec& spec) {
         // The fitting layer's message names the degree the constraints need; with accelerations
         // on a Bézier motion, say that they count (the B-spline's message counts them itself).
         std::string what = e.what();
-        if (spec.motion == "bezier" && has_rates(spec)) what += " (each pose counts one control pose, its velocities one more and its "
-                                     "accelerations one more)";
+        if (spec.motion == "bezier" && has_rates(spec))
+          what += " (each pose counts one control pose, its velocities one more and its accelerations one more)";
         throw InputError("/degree", what);
       }
       case K::infeasible:
-        // |Ω| ≥ 2n/(t1 − t0) (Theorem 5.1), or an end acceleration whose second control pose
+        // |Ω| ≥ 2n/(t1 − t0) (Theorem 5.1), or end accelerations whose unit third control pose
         // does not exist at this degree (end_construction.hpp, second_end_control_pose).
         throw UnmetConstraintError(
-            pointer_of(e, about_acceleration(spec, e) ? "angular_acceleration" : "angular_velocity"), e.what());
+            pointer_of(e, e.about_acceleration() ? "angular_acceleration" : "angular_velocity"), e.what());
       case K::unsupported:
       {
         // A B-spline end velocity is invalid input (the spline takes none there: exit 2); an
         // interior velocity or acceleration is a valid constraint this method cannot meet (exit 3).
-        const bool rate = about_acceleration(spec, e);
+        const bool rate = e.about_acceleration();
         const bool at_bspline_end = spec.motion == "bspline" && e.index() &&
                                     (*e.index() == 0 || *e.index() + 1 == spec.poses.size());
         if (at_bspline_end && !rate) throw InputError(pointer_of(e, "velocity"), e.what());
