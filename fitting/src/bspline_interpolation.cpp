@@ -205,22 +205,20 @@ BSplineMotion<double> interpolate(std::span<const double> t, PoseOf pose_of, con
   auto first_end = [&](bool far, double rate) {
     const Twist& w = far ? end : start;
     const Pose<double>& s = q(far ? n_data - 1 : 0);
-    const auto& free = far ? options.end_free : options.start_free;
-    if (free)
-      return far ? far_end_control_pose_family(s, p, w.velocity, w.angular_velocity, rate, *free)
-                 : end_control_pose_family(s, p, w.velocity, w.angular_velocity, rate, *free);
-    return far ? far_end_control_pose(s, p, w.velocity, w.angular_velocity, rate, options.end_root)
-               : end_control_pose(s, p, w.velocity, w.angular_velocity, rate, options.start_root);
+    return end_control_pose_of(far ? EndSide::end : EndSide::start, s, p, w.velocity, w.angular_velocity, rate,
+                               far ? options.end_free : options.start_free,
+                               far ? options.end_root : options.start_root);
   };
   // P2 (far: P_{M−3}) from the accelerations (end_construction.hpp, second_end_control_pose).
   auto second_end = [&](bool far, const Pose<double>& s1, double rate, const SecondEndRates& second) {
     const Twist& w = far ? end : start;
     const TwistRate& a = far ? *cond.end_rate : *cond.start_rate;
     const Pose<double>& s = q(far ? n_data - 1 : 0);
-    return far ? far_second_end_control_pose(s, s1, p, w.velocity, w.angular_velocity, a.acceleration,
-                                             a.angular_acceleration, rate, second)
-               : second_end_control_pose(s, s1, p, w.velocity, w.angular_velocity, a.acceleration,
-                                         a.angular_acceleration, rate, second);
+    // (The unit root with cos > 0 at both ends, as before; BSplineOptions' second-order family
+    // and roots are not applied here.)
+    return second_end_control_pose_of(far ? EndSide::end : EndSide::start, s, s1, p, w.velocity,
+                                      w.angular_velocity, a.acceleration, a.angular_acceleration, rate, second,
+                                      std::nullopt, EndRoot::positive_cos);
   };
   // Whether degree d meets both ends; `kn` receives its knots.
   auto feasible = [&](int d, std::vector<double>& kn) {

@@ -96,20 +96,15 @@ bool end_accelerations_feasible(std::span<const PoseConstraint> c, int n, const 
       const auto& free = far ? options.end_free : options.start_free;
       const EndRoot root = far ? options.end_root : options.start_root;
       const Twist& w = *k.twist;
-      const Pose<double> s1 =
-          free ? (far ? far_end_control_pose_family(k.pose, p, w.velocity, w.angular_velocity, rate, *free)
-                      : end_control_pose_family(k.pose, p, w.velocity, w.angular_velocity, rate, *free))
-               : (far ? far_end_control_pose(k.pose, p, w.velocity, w.angular_velocity, rate, root)
-                      : end_control_pose(k.pose, p, w.velocity, w.angular_velocity, rate, root));
+      const EndSide side = far ? EndSide::end : EndSide::start;
+      const Pose<double> s1 = end_control_pose_of(side, k.pose, p, w.velocity, w.angular_velocity, rate, free, root);
       if (!k.rate) continue;
       const TwistRate& a = *k.rate;
       const auto& free2 = far ? options.end_second_free : options.start_second_free;
       if (free2) continue;
-      const Pose<double> s2 =
-          far ? far_second_end_control_pose(k.pose, s1, p, w.velocity, w.angular_velocity, a.acceleration,
-                                            a.angular_acceleration, rate, second, root)
-              : second_end_control_pose(k.pose, s1, p, w.velocity, w.angular_velocity, a.acceleration,
-                                        a.angular_acceleration, rate, second, root);
+      const Pose<double> s2 = second_end_control_pose_of(side, k.pose, s1, p, w.velocity, w.angular_velocity,
+                                                         a.acceleration, a.angular_acceleration, rate, second,
+                                                         std::nullopt, root);
       if (!s2.is_finite()) return false;
     }
   } catch (const std::domain_error&) {
@@ -291,11 +286,8 @@ BezierMotion<double> interpolate_bezier(std::span<const PoseConstraint> input,
                       EndRoot root, std::size_t index) {
     const Twist& w = *k.twist;
     try {
-      if (free)
-        return far ? far_end_control_pose_family(k.pose, p, w.velocity, w.angular_velocity, rate, *free)
-                   : end_control_pose_family(k.pose, p, w.velocity, w.angular_velocity, rate, *free);
-      return far ? far_end_control_pose(k.pose, p, w.velocity, w.angular_velocity, rate, root)
-                 : end_control_pose(k.pose, p, w.velocity, w.angular_velocity, rate, root);
+      return end_control_pose_of(far ? EndSide::end : EndSide::start, k.pose, p, w.velocity, w.angular_velocity, rate,
+                                 free, root);
     } catch (const InfeasibleEndError& e) {
       const int need = e.smallest_bezier_degree(L.t0, L.t1);
       const std::string remedy =
@@ -329,15 +321,9 @@ BezierMotion<double> interpolate_bezier(std::span<const PoseConstraint> input,
     const auto& free = far ? options.end_second_free : options.start_second_free;
     const EndRoot root = far ? options.end_root : options.start_root;
     try {
-      Pose<double> s2 =
-          free ? (far ? far_second_end_control_pose_family(s0, s1, p, w.velocity, w.angular_velocity, a.acceleration,
-                                                           a.angular_acceleration, rate, second, *free)
-                      : second_end_control_pose_family(s0, s1, p, w.velocity, w.angular_velocity, a.acceleration,
-                                                       a.angular_acceleration, rate, second, *free))
-               : (far ? far_second_end_control_pose(s0, s1, p, w.velocity, w.angular_velocity, a.acceleration,
-                                                    a.angular_acceleration, rate, second, root)
-                      : second_end_control_pose(s0, s1, p, w.velocity, w.angular_velocity, a.acceleration,
-                                                a.angular_acceleration, rate, second, root));
+      const Pose<double> s2 =
+          second_end_control_pose_of(far ? EndSide::end : EndSide::start, s0, s1, p, w.velocity, w.angular_velocity,
+                                     a.acceleration, a.angular_acceleration, rate, second, free, root);
       if (!s2.is_finite())
         throw ConstraintError(K::infeasible,
                               std::string(far ? "end" : "start") +

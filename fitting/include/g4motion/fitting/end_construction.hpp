@@ -35,6 +35,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -481,6 +482,43 @@ Pose<T> world_twist_rate(const Pose<T>& s, const Vec3<T>& reference_point, const
                          const Vec3<T>& angular_acceleration) {
   return detail::world_twist_rate(s, Vector3<T>(reference_point), Vector3<T>(velocity), Vector3<T>(angular_velocity),
                                   Vector3<T>(acceleration), Vector3<T>(angular_acceleration));
+}
+
+/// Which end of a motion: the start (S0, S1, S2) or the far end (Sn, Sn−1, Sn−2, by time reversal).
+enum class EndSide { start, end };
+
+/// S1 (or Sn−1) of an end: the family member `free` if set, else the unit solution with `root`.
+/// The one dispatch the interpolations share (Bézier and B-spline ends).
+template <class T>
+Pose<T> end_control_pose_of(EndSide side, const Pose<T>& s0, const Vec3<T>& reference_point, const Vec3<T>& velocity,
+                            const Vec3<T>& angular_velocity, const Same<T>& rate,
+                            const std::optional<EndFreeParts<Same<T>>>& free, EndRoot root) {
+  const bool far = side == EndSide::end;
+  if (free)
+    return far ? far_end_control_pose_family(s0, reference_point, velocity, angular_velocity, rate, *free)
+               : end_control_pose_family(s0, reference_point, velocity, angular_velocity, rate, *free);
+  return far ? far_end_control_pose(s0, reference_point, velocity, angular_velocity, rate, root)
+             : end_control_pose(s0, reference_point, velocity, angular_velocity, rate, root);
+}
+
+/// S2 (or Sn−2) of an end from S0, S1 there: the family member `free` if set, else the unit
+/// solution with `root`.
+template <class T>
+Pose<T> second_end_control_pose_of(EndSide side, const Pose<T>& s0, const Pose<T>& s1, const Vec3<T>& reference_point,
+                                   const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
+                                   const Vec3<T>& acceleration, const Vec3<T>& angular_acceleration,
+                                   const Same<T>& rate, const SecondEndRates& second,
+                                   const std::optional<EndFreeParts<Same<T>>>& free, EndRoot root) {
+  const bool far = side == EndSide::end;
+  if (free)
+    return far ? far_second_end_control_pose_family(s0, s1, reference_point, velocity, angular_velocity, acceleration,
+                                                    angular_acceleration, rate, second, *free)
+               : second_end_control_pose_family(s0, s1, reference_point, velocity, angular_velocity, acceleration,
+                                                angular_acceleration, rate, second, *free);
+  return far ? far_second_end_control_pose(s0, s1, reference_point, velocity, angular_velocity, acceleration,
+                                           angular_acceleration, rate, second, root)
+             : second_end_control_pose(s0, s1, reference_point, velocity, angular_velocity, acceleration,
+                                       angular_acceleration, rate, second, root);
 }
 
 }  // namespace g4motion::fitting
