@@ -3,14 +3,15 @@
 
 usage: compare_figures.py DIR
 
-Reads DIR/results.csv and, if present, DIR/profiles.json, and writes into DIR/figures/:
+Reads DIR/results.csv, DIR/run.json (the roles of the methods) and, if present,
+DIR/profiles.json, and writes into DIR/figures/:
   <problem>.png      for every problem of profiles.json (spec runs): the reference-point paths of
                      the methods overlaid in 3D with a few body frames (the tips of the unit body
                      axes at 5 parameters), and the speed and angular-speed profiles against t;
   energy_ratios.png  the distribution over the problems of each method's covariant-acceleration
-                     energy ratio to zefran_kumar (energy_ratio); when zefran_kumar was not run,
-                     the ratio to g4_bezier's energy on the same problem instead (the title says
-                     which).
+                     energy ratio to the reference optimum (energy_ratio); when it was not run, the
+                     ratio to the path reference's energy on the same problem instead (the axis
+                     label says which).
 """
 import csv
 import json
@@ -58,16 +59,24 @@ def problem_figure(problem, out):
     plt.close(fig)
 
 
-def ratio_figure(rows, out):
+def holder(roles, role):
+    """The method of the run that holds `role` (run.json "roles"), or None."""
+    names = roles.get(role, [])
+    return names[0] if names else None
+
+
+def ratio_figure(rows, roles, out):
     methods = []
     for r in rows:
         if r["method"] not in methods:
             methods.append(r["method"])
     has_optimum = any(r["energy_ratio"] for r in rows)
+    optimum = holder(roles, "reference_optimum")
+    reference = holder(roles, "path_reference")
     base = {}
     if not has_optimum:
         for r in rows:
-            if r["method"] == "g4_bezier" and r["status"] == "ok":
+            if r["method"] == reference and r["status"] == "ok":
                 base[r["problem"]] = float(r["energy_acc"])
     ratios = {}
     for r in rows:
@@ -90,7 +99,7 @@ def ratio_figure(rows, out):
     else:
         ax.text(0.5, 0.5, "no energy ratios", ha="center", va="center", transform=ax.transAxes)
     ax.set_xlabel("covariant-acceleration energy / " +
-                  ("zefran_kumar's (the optimum)" if has_optimum else "g4_bezier's"))
+                  ("%s's (the optimum)" % optimum if has_optimum else "%s's" % reference))
     ax.set_title("energy ratios over %d problems (box: quartiles, whiskers: min-max)"
                  % len({r["problem"] for r in rows}))
     fig.tight_layout()
@@ -110,7 +119,9 @@ def main():
         with open(profiles) as f:
             for problem in json.load(f)["problems"]:
                 problem_figure(problem, os.path.join(figures, problem["problem"] + ".png"))
-    ratio_figure(rows, os.path.join(figures, "energy_ratios.png"))
+    with open(os.path.join(d, "run.json")) as f:
+        roles = json.load(f).get("roles", {})
+    ratio_figure(rows, roles, os.path.join(figures, "energy_ratios.png"))
 
 
 if __name__ == "__main__":

@@ -32,6 +32,8 @@
 #include "command.hpp"
 #include "commands.hpp"
 #include "g4motion/experiments/compare.hpp"
+#include "g4motion/experiments/compare_output.hpp"
+#include "g4motion/experiments/compare_suite.hpp"
 #include "g4motion/io/errors.hpp"
 #include "g4motion/io/limits.hpp"
 #include "g4motion/io/files.hpp"
@@ -41,16 +43,42 @@ namespace g4motion::cli {
 
 namespace {
 
-constexpr const char* kCompareUsage =
-    "usage: g4motion compare SPEC.json... [--methods LIST] [--out DIR] [--figures]\n"
-    "       g4motion compare --suite N [--seed S] [--methods LIST] [--shard K/M] [--out DIR]\n"
-    "       g4motion compare --merge DIR... --out DIR [--figures]\n"
-    "  Run motion-design methods on the same problems and measure them with one set of metrics:\n"
-    "  constraint residuals, covariant-acceleration energy (and its ratio to zefran_kumar),\n"
-    "  swept energy, max speed and angular speed, path length, distance from the g4_bezier path,\n"
-    "  world/body frame-change defects, construction time, evaluation time.\n"
-    "  --methods  comma-separated: g4_bezier, g4_bspline, slerp_same_poses, screw_bezier,\n"
-    "             product_bezier, belta_kumar, zefran_kumar (default: all but zefran_kumar)\n"
+// The usage text, with the registered methods and their roles (fitting/methods.hpp).
+std::string compare_usage() {
+  using experiments::MethodRole;
+  const auto holder = [](MethodRole role) {
+    const experiments::Method* m = experiments::method_with(role);
+    return m ? m->name : std::string("-");
+  };
+  // The method names, wrapped at 96 columns under the option's text.
+  std::string names = "  --methods  comma-separated:";
+  std::size_t line_start = 0;
+  const auto& registry = experiments::method_registry();
+  for (std::size_t i = 0; i < registry.size(); ++i) {
+    const std::string item = registry[i].name + (i + 1 < registry.size() ? "," : "");
+    if (names.size() - line_start + 1 + item.size() > 96) {
+      names += "\n";
+      line_start = names.size();
+      names += std::string(12, ' ');
+    }
+    names += " " + item;
+  }
+  std::string expensive;
+  for (const experiments::Method& m : registry)
+    if (m.has(MethodRole::expensive)) expensive += (expensive.empty() ? "" : ", ") + m.name;
+  names += expensive.empty() ? " (default: all)\n" : " (default: all but " + expensive + ")\n";
+  return "usage: g4motion compare SPEC.json... [--methods LIST] [--out DIR] [--figures]\n"
+         "       g4motion compare --suite N [--seed S] [--methods LIST] [--shard K/M] [--out DIR]\n"
+         "       g4motion compare --merge DIR... --out DIR [--figures]\n"
+         "  Run motion-design methods on the same problems and measure them with one set of metrics:\n"
+         "  constraint residuals, covariant-acceleration energy (and its ratio to " +
+         holder(MethodRole::reference_optimum) +
+         "),\n"
+         "  swept energy, max speed and angular speed, path length, distance from the " +
+         holder(MethodRole::path_reference) +
+         " path,\n"
+         "  world/body frame-change defects, construction time, evaluation time.\n" +
+         names +
     "  --suite N  N problems drawn for the seed (default 1): 2-5 poses at increasing t (gaps\n"
     "             U(0.5, 1.5)), velocity pairs at both ends and, in half of the problems with 3+\n"
     "             poses, at every interior pose; |Omega| up to 90% of Theorem 5.1's bound 2n/T;\n"
@@ -67,6 +95,7 @@ constexpr const char* kCompareUsage =
     "             of the installation (share/g4motion) or of the source tree g4motion was built from)\n"
     "  --threads  worker threads (default: the number of cores)\n"
     "exit status: 0 ok, 1 I/O error, 2 invalid input, 3 a problem no method could solve\n";
+}
 
 // A progress bar on standard error, drawn only when it is a terminal.
 class Progress {
@@ -87,7 +116,7 @@ class Progress {
 }  // namespace
 
 int run_compare(const Args& args, std::ostream& out, std::ostream& err) {
-  Command cmd("compare", kCompareUsage);
+  Command cmd("compare", compare_usage());
   std::vector<std::string> specs, merge;
   std::string methods_text, shard_text, out_dir = "compare_results", script;
   std::optional<std::size_t> suite;

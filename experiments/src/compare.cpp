@@ -1,5 +1,4 @@
-// The comparison's methods and metrics (compare.hpp): the registry, one row per method, the
-// problems over threads.
+// The comparison's metrics (compare.hpp): one row per method, the problems over threads.
 #include "g4motion/experiments/compare.hpp"
 
 #include <algorithm>
@@ -7,143 +6,16 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
-#include <filesystem>
 #include <limits>
 #include <mutex>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <utility>
 
-#include "g4motion/fitting/interpolation.hpp"
-#include "g4motion/fitting/lie_methods.hpp"
-#include "g4motion/motion/bezier.hpp"
-#include "g4motion/motion/bspline.hpp"
 #include "g4motion/motion/kinematics.hpp"
 #include "g4motion/motion/path_metrics.hpp"
-#include "g4motion/motion/slerp.hpp"
-#include "g4motion/fitting/matrix_methods.hpp"
-#include "g4motion/fitting/optimal_motion.hpp"
 
 namespace g4motion::experiments {
-
-CompareProblem problem_from_spec(const io::SolveSpec& spec, const std::string& name) {
-  // The matrix, Lie-group and optimal methods take poses and velocities only: a spec with
-  // accelerations would be compared on constraints some methods ignore.
-  for (std::size_t i = 0; i < spec.poses.size(); ++i)
-    if (spec.poses[i].rate)
-      throw io::InputError("/poses/" + std::to_string(i) + "/acceleration",
-                           "compare does not take accelerations (the compared methods meet poses and "
-                           "velocities only); solve this spec with g4motion solve");
-  CompareProblem p;
-  p.name = name;
-  p.problem.poses = spec.poses;
-  p.problem.reference_point = spec.reference_point;
-  p.body = io::body_or_default(spec);
-  return p;
-}
-
-std::string problem_name_of_path(const std::string& path) {
-  std::string name = std::filesystem::path(path).filename().string();
-  if (name.size() > 5 && name.ends_with(".json")) name.resize(name.size() - 5);
-  return name;
-}
-
-// ---- the registry -----------------------------------------------------------------------------
-
-namespace {
-
-BezierMotion<double> g4_bezier_motion(const CompareProblem& p) {
-  fitting::BezierOptions opt;
-  opt.reference_point = p.problem.reference_point;
-  return fitting::interpolate_bezier(p.problem.poses, opt);
-}
-
-MethodOutput wrap(ComparedMotion m) { return MethodOutput{std::move(m), std::nullopt}; }
-
-std::vector<MethodEntry> make_registry() {
-  std::vector<MethodEntry> r;
-  r.push_back({"g4_bezier", "G4 Bezier motion (Theorem 5.1 ends, interpolated interior)",
-               [](const CompareProblem& p) { return wrap(ComparedMotion(g4_bezier_motion(p))); }});
-  r.push_back({"g4_bspline", "clamped G4 B-spline through the poses",
-               [](const CompareProblem& p) {
-                 // Ends without a twist get the shared rule (fitting/problem.hpp).
-                 std::vector<fitting::PoseConstraint> c = p.problem.poses;
-                 if (!c.empty() && (!c.front().twist || !c.back().twist)) {
-                   const auto filled = fitting::with_twists(p.problem);
-                   if (!c.front().twist) c.front().twist = filled.front().twist;
-                   if (!c.back().twist) c.back().twist = filled.back().twist;
-                 }
-                 fitting::BSplineOptions opt;
-                 opt.reference_point = p.problem.reference_point;
-                 return wrap(ComparedMotion(fitting::interpolate_bspline(c, opt)));
-               }});
-  r.push_back({"slerp_same_poses", "slerp tableau on the g4_bezier control poses",
-               [](const CompareProblem& p) {
-                 const BezierMotion<double> b = g4_bezier_motion(p);
-                 return wrap(ComparedMotion(SlerpMotion<double>(b.control_poses(), b.t0(), b.t1())));
-               }});
-  r.push_back({"screw_bezier", "piecewise cubic SE(3) de Casteljau (screw steps)",
-               [](const CompareProblem& p) {
-                 return wrap(ComparedMotion(fitting::screw_bezier(p.problem)));
-               }});
-  r.push_back({"product_bezier", "piecewise cubic SO(3) x R3 de Casteljau",
-               [](const CompareProblem& p) {
-                 return wrap(ComparedMotion(fitting::product_bezier(p.problem)));
-               }});
-  r.push_back({"belta_kumar", "Hermite interpolant of 4x4 matrices projected onto SE(3)",
-               [](const CompareProblem& p) {
-                 return wrap(ComparedMotion(fitting::belta_kumar(p.problem, p.body)));
-               },
-               true});
-  r.push_back({"zefran_kumar", "least covariant-acceleration energy (Ceres optimum)",
-               [](const CompareProblem& p) {
-                 fitting::OptimalMotionOptions opt;
-                 opt.body = p.body;
-                 fitting::OptimalMotionResult z = fitting::zefran_kumar(p.problem, opt);
-                 return MethodOutput{ComparedMotion(std::move(z.motion)), z.discretisation_error};
-               }});
-  return r;
-}
-
-}  // namespace
-
-const std::vector<MethodEntry>& method_registry() {
-  static const std::vector<MethodEntry> registry = make_registry();
-  return registry;
-}
-
-const MethodEntry& find_method(const std::string& name) {
-  for (const MethodEntry& e : method_registry())
-    if (e.name == name) return e;
-  std::string known;
-  for (const MethodEntry& e : method_registry()) known += (known.empty() ? "" : ", ") + e.name;
-  throw std::invalid_argument("unknown method '" + name + "' (known: " + known + ")");
-}
-
-std::vector<std::string> default_methods() {
-  std::vector<std::string> out;
-  for (const MethodEntry& e : method_registry())
-    if (e.name != "zefran_kumar") out.push_back(e.name);
-  return out;
-}
-
-std::vector<std::string> parse_method_list(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream in(list);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
-    const std::string name = b == std::string::npos ? "" : item.substr(b, e - b + 1);
-    if (name.empty()) throw std::invalid_argument("empty method name in '" + list + "'");
-    (void)find_method(name);
-    if (std::find(out.begin(), out.end(), name) != out.end())
-      throw std::invalid_argument("method '" + name + "' given twice");
-    out.push_back(name);
-  }
-  if (out.empty()) throw std::invalid_argument("no method given");
-  return out;
-}
 
 // ---- metrics ----------------------------------------------------------------------------------
 
@@ -171,35 +43,12 @@ double microseconds_since(Clock::time_point start) {
 
 }  // namespace
 
-CompareProblem changed_problem(const CompareProblem& p, const Pose<double>& g, Frame frame) {
-  CompareProblem q = p;
-  const Matrix3<double> r = g.rotation_matrix();
-  for (fitting::PoseConstraint& c : q.problem.poses) {
-    if (frame == Frame::kWorld) {
-      c.pose = c.pose * g;
-      if (c.twist) {
-        c.twist->velocity = r * c.twist->velocity;
-        c.twist->angular_velocity = r * c.twist->angular_velocity;
-      }
-    } else {
-      c.pose = g * c.pose;
-    }
-  }
-  if (frame == Frame::kBody) {
-    const Pose<double> inverse = g.reverse();
-    q.problem.reference_point = inverse.transform_point(p.problem.reference_point);
-    q.body.centre = inverse.transform_point(p.body.centre);
-    q.body.inertia = r.transpose() * p.body.inertia * r;
-  }
-  return q;
-}
-
 namespace {
 
 // invariance_defect's formula for a motion rebuilt from the changed problem, up to the sign of the
 // pose: S and −S are the same rigid transform, and a rebuilt motion (unlike one whose control poses
 // are mapped) may choose either (belta_kumar orients S(t) by a reference it rebuilds too).
-double rebuilt_defect(const ComparedMotion& m, const ComparedMotion& changed, const Pose<double>& g,
+double rebuilt_defect(const AnyMotion& m, const AnyMotion& changed, const Pose<double>& g,
                       Frame frame, int samples) {
   double worst = 0;
   for (int i = 0; i <= samples; ++i) {
@@ -254,7 +103,7 @@ void fail(MethodRow& row, const std::string& reason) {
   row.reason = reason;
 }
 
-MethodProfile profile_of(const std::string& method, const ComparedMotion& m,
+MethodProfile profile_of(const std::string& method, const AnyMotion& m,
                          const Vector3<double>& ref, int samples) {
   MethodProfile p{method, sampled_paths(m, ref, m.t0(), m.t1(), samples), {}, {}};
   for (const double t : p.paths.t) {
@@ -265,26 +114,55 @@ MethodProfile profile_of(const std::string& method, const ComparedMotion& m,
   return p;
 }
 
+// What the rows of one problem say against the reference optimum's row (when it was run and
+// succeeded): the energy ratios.
+void relate_to_optimum(ProblemResult& result) {
+  const Method* optimum = method_with(MethodRole::reference_optimum);
+  if (!optimum) return;
+  const auto z = std::find_if(result.rows.begin(), result.rows.end(), [&](const MethodRow& r) {
+    return r.method == optimum->name && r.ok;
+  });
+  if (z != result.rows.end() && z->energy_acc > 0)
+    for (MethodRow& r : result.rows)
+      if (r.ok) r.energy_ratio = r.energy_acc / z->energy_acc;
+}
+
 }  // namespace
+
+double evaluation_ns(const AnyMotion& m, int samples) {
+  std::vector<double> ts(static_cast<std::size_t>(samples));
+  for (int i = 0; i < samples; ++i)
+    ts[static_cast<std::size_t>(i)] =
+        m.t0() + (m.t1() - m.t0()) * (static_cast<double>(i) / (samples - 1));
+  std::vector<Pose<double>> out(ts.size());
+  const auto start = Clock::now();
+  m.evaluate(ts, out);
+  const auto stop = Clock::now();
+  double sink = 0;
+  for (const Pose<double>& s : out) sink += s.scalar();
+  volatile double keep = sink;
+  (void)keep;
+  return std::chrono::duration<double, std::nano>(stop - start).count() / samples;
+}
 
 ProblemResult compare_problem(const CompareProblem& problem, const std::vector<std::string>& methods,
                               const CompareOptions& options) {
-  std::vector<const MethodEntry*> entries;
+  std::vector<const Method*> entries;
   for (const std::string& name : methods) entries.push_back(&find_method(name));
   ProblemResult result;
   result.problem = problem.name;
   const Vector3<double>& ref = problem.problem.reference_point;
   const std::vector<PoseTarget> targets = targets_of(problem.problem);
 
-  // The g4_bezier path that path_deviation measures against.
-  std::optional<ComparedMotion> reference;
-  try {
-    reference = ComparedMotion(g4_bezier_motion(problem));
-  } catch (const std::exception&) {
-  }
+  // The path that path_deviation measures against.
+  std::optional<AnyMotion> reference;
+  if (const Method* path_reference = method_with(MethodRole::path_reference)) try {
+      reference = path_reference->construct(problem).motion;
+    } catch (const std::exception&) {
+    }
 
   const Pose<double> gw = world_frame_change(), gb = body_frame_change();
-  for (const MethodEntry* entry : entries) {
+  for (const Method* entry : entries) {
     MethodRow row;
     row.problem = problem.name;
     row.method = entry->name;
@@ -292,7 +170,7 @@ ProblemResult compare_problem(const CompareProblem& problem, const std::vector<s
       const Clock::time_point start = Clock::now();
       MethodOutput built = entry->construct(problem);
       row.construct_us = microseconds_since(start);
-      const ComparedMotion& m = built.motion;
+      const AnyMotion& m = built.motion;
       row.energy_error = built.energy_error;
 
       const ConstraintResiduals<double> res = constraint_residuals(m, targets, ref);
@@ -309,7 +187,7 @@ ProblemResult compare_problem(const CompareProblem& problem, const std::vector<s
       if (reference)
         row.path_deviation =
             max_path_deviation(m, *reference, ref, m.t0(), m.t1(), options.path_samples);
-      const auto d = entry->rebuild_for_frame_changes
+      const auto d = entry->has(MethodRole::rebuild_for_frame_changes)
                          ? std::nullopt
                          : m.control_pose_frame_defects(gw, gb, options.frame_samples);
       if (d) {
@@ -321,7 +199,7 @@ ProblemResult compare_problem(const CompareProblem& problem, const std::vector<s
         row.world_frame_defect = rebuilt_defect(m, w.motion, gw, Frame::kWorld, options.frame_samples);
         row.body_frame_defect = rebuilt_defect(m, b.motion, gb, Frame::kBody, options.frame_samples);
       }
-      row.eval_ns = m.evaluation_ns(options.timing_samples);
+      row.eval_ns = evaluation_ns(m, options.timing_samples);
       row.ok = true;
       for (const double v : {row.residual_position, row.residual_rotation, row.residual_velocity,
                              row.residual_angular_velocity, row.energy_acc, row.energy_swept,
@@ -342,12 +220,7 @@ ProblemResult compare_problem(const CompareProblem& problem, const std::vector<s
     }
     result.rows.push_back(std::move(row));
   }
-  // The energy ratios to the optimum of this problem.
-  const auto z = std::find_if(result.rows.begin(), result.rows.end(),
-                              [](const MethodRow& r) { return r.method == "zefran_kumar" && r.ok; });
-  if (z != result.rows.end() && z->energy_acc > 0)
-    for (MethodRow& r : result.rows)
-      if (r.ok) r.energy_ratio = r.energy_acc / z->energy_acc;
+  relate_to_optimum(result);
   return result;
 }
 

@@ -13,7 +13,8 @@
 
 #include <fmt/format.h>
 
-#include "g4motion/experiments/compare.hpp"
+#include "g4motion/experiments/compare_output.hpp"
+#include "g4motion/experiments/compare_suite.hpp"
 #include "g4motion/experiments/reproduction.hpp"
 #include "g4motion/io/errors.hpp"
 #include "g4motion/io/files.hpp"
@@ -24,48 +25,6 @@ namespace g4motion::experiments {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The numeric columns of a row, in column order (problem, method first; status, reason last).
-struct NumericColumn {
-  const char* name;
-  std::optional<double> (*get)(const MethodRow&);
-  void (*set)(MethodRow&, std::optional<double>);
-};
-
-#define G4M_PLAIN(field)                                                                       \
-  NumericColumn {                                                                              \
-    #field, [](const MethodRow& r) -> std::optional<double> { return r.field; },              \
-        [](MethodRow& r, std::optional<double> v) { r.field = v.value_or(0.0); }               \
-  }
-#define G4M_OPTIONAL(field)                                                                    \
-  NumericColumn {                                                                              \
-    #field, [](const MethodRow& r) -> std::optional<double> { return r.field; },              \
-        [](MethodRow& r, std::optional<double> v) { r.field = v; }                             \
-  }
-
-const std::vector<NumericColumn>& numeric_columns() {
-  static const std::vector<NumericColumn> columns{
-      G4M_PLAIN(residual_position),
-      G4M_PLAIN(residual_rotation),
-      G4M_PLAIN(residual_velocity),
-      G4M_PLAIN(residual_angular_velocity),
-      G4M_PLAIN(energy_acc),
-      G4M_OPTIONAL(energy_ratio),
-      G4M_PLAIN(energy_swept),
-      G4M_PLAIN(max_speed),
-      G4M_PLAIN(max_angular_speed),
-      G4M_PLAIN(path_length),
-      G4M_PLAIN(world_frame_defect),
-      G4M_PLAIN(body_frame_defect),
-      G4M_PLAIN(construct_us),
-      G4M_PLAIN(eval_ns),
-      G4M_OPTIONAL(path_deviation),
-      G4M_OPTIONAL(energy_error),
-  };
-  return columns;
-}
-#undef G4M_PLAIN
-#undef G4M_OPTIONAL
 
 std::string csv_field(const std::string& s) {
   std::string clean = s;
@@ -128,30 +87,15 @@ double quantile(const std::vector<double>& sorted, double p) {
 
 }  // namespace
 
-const std::vector<std::string>& results_columns() {
-  static const std::vector<std::string> columns = [] {
-    std::vector<std::string> c{"problem", "method"};
-    for (const NumericColumn& n : numeric_columns()) c.push_back(n.name);
-    c.insert(c.end(), {"meets_constraints", "status", "reason"});
-    return c;
-  }();
-  return columns;
-}
-
-bool is_timing_column(const std::string& column) {
-  return column == "construct_us" || column == "eval_ns";
-}
-
 std::string results_csv(const std::vector<MethodRow>& rows) {
   std::string out;
   for (const std::string& c : results_columns()) out += (out.empty() ? "" : ",") + c;
   out += '\n';
   for (const MethodRow& r : rows) {
     out += csv_field(r.problem) + "," + csv_field(r.method);
-    for (const NumericColumn& c : numeric_columns()) {
+    for (const auto& [column, v] : row_numbers(r)) {
       out += ',';
-      const std::optional<double> v = c.get(r);
-      if (r.ok && v) out += fmt::format("{}", *v + 0.0);  // shortest round trip; -0 as 0
+      if (v) out += fmt::format("{}", *v + 0.0);  // shortest round trip; -0 as 0
     }
     out += r.ok ? (r.meets_constraints ? ",1" : ",0") : ",";
     out += r.ok ? ",ok," : ",failed,";
@@ -186,17 +130,17 @@ std::vector<MethodRow> parse_results_csv(const std::string& text, const std::str
     r.ok = status == "ok";
     r.reason = f[columns - 1];
     for (std::size_t k = 0; k < numeric_columns().size(); ++k) {
+      const std::string& column = numeric_columns()[k];
       const std::string& v = f[2 + k];
       if (v.empty()) {
-        numeric_columns()[k].set(r, std::nullopt);
+        set_row_number(r, column, std::nullopt);
         continue;
       }
       char* end = nullptr;
       const double x = std::strtod(v.c_str(), &end);
       if (end != v.c_str() + v.size() || !std::isfinite(x))
-        throw error(std::string(numeric_columns()[k].name) + ": expected a finite number, got '" +
-                    v + "'");
-      numeric_columns()[k].set(r, x);
+        throw error(column + ": expected a finite number, got '" + v + "'");
+      set_row_number(r, column, x);
     }
     const std::string& meets = f[columns - 3];
     r.meets_constraints = meets == "1";
@@ -244,13 +188,13 @@ std::string summary_markdown(const CompareRun& run) {
     s += fmt::format("| {} | {} | {} | {} |\n", m, n, failed,
                      n > 0 && meeting == n ? "**✓**" : fmt::format("{} of {}", meeting, n));
   }
-  for (const NumericColumn& c : numeric_columns()) {
+  for (std::size_t k = 0; k < numeric_columns().size(); ++k) {
     std::string table;
     for (const std::string& m : run.info.methods) {
       std::vector<double> v;
       for (const MethodRow& r : run.rows)
         if (r.method == m && r.ok)
-          if (const auto x = c.get(r)) v.push_back(*x);
+          if (const auto x = row_numbers(r)[k].second) v.push_back(*x);
       if (v.empty()) continue;
       std::sort(v.begin(), v.end());
       table += fmt::format("| {} | {} | {:.4g} | {:.4g} | {:.4g} |\n", m, v.size(), quantile(v, 0.5),
@@ -258,7 +202,7 @@ std::string summary_markdown(const CompareRun& run) {
     }
     if (table.empty()) continue;
     s += fmt::format("\n## {}\n\n| method | n | median | p90 | worst |\n|---|---|---|---|---|\n{}",
-                     c.name, table);
+                     numeric_columns()[k], table);
   }
   bool any_failed = false;
   for (const MethodRow& r : run.rows)
@@ -300,6 +244,16 @@ io::Json profiles_json(const std::vector<ProblemResult>& problems) {
 
 io::Json run_info_json(const RunInfo& info) {
   io::Json j{{"kind", info.kind}, {"methods", info.methods}};
+  // The roles of the run's methods (methods.hpp), for the figures script.
+  io::Json roles = io::Json::object();
+  for (const MethodRole role : fitting::kMethodRoles) {
+    io::Json holders = io::Json::array();
+    for (const std::string& name : info.methods)
+      for (const Method& m : method_registry())
+        if (m.name == name && m.has(role)) holders.push_back(name);
+    roles[std::string(fitting::to_string(role))] = holders;
+  }
+  j["roles"] = roles;
   if (info.kind == "suite") {
     j["n"] = info.n;
     j["seed"] = info.seed;

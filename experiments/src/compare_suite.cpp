@@ -1,4 +1,4 @@
-// The seeded suite of the comparison and its shards (compare.hpp, "THE SUITE").
+// The seeded suite of the comparison and its shards (compare_suite.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -7,10 +7,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "g4motion/experiments/compare.hpp"
+#include "g4motion/experiments/compare_suite.hpp"
 #include "g4motion/fitting/interpolation.hpp"
 
 namespace g4motion::experiments {
+
+using fitting::CompareProblem;
 
 namespace {
 

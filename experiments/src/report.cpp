@@ -20,6 +20,28 @@ namespace g4motion::experiments {
 
 namespace {
 
+// The name of the method that holds `role` (methods.hpp), "" when none does.
+std::string holder(MethodRole role) {
+  const Method* m = method_with(role);
+  return m ? m->name : std::string();
+}
+
+// "`a`, `b` and `c`" (with each method's origin in brackets when `origins`): the registered
+// methods that `keep` accepts, in registry order.
+template <class Keep>
+std::string method_list(Keep keep, bool origins) {
+  std::vector<std::string> items;
+  for (const Method& m : method_registry())
+    if (keep(m))
+      items.push_back("`" + m.name + "`" +
+                      (origins && !m.origin.empty() ? " (" + m.origin + ")" : std::string()));
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+  return out;
+}
+
+
 using io::InputError;
 using io::Json;
 
@@ -147,7 +169,9 @@ std::string method_table(const Json& e) {
     << vg(body["centre"]) << ", inertia rows " << vg(body["inertia"][0]) << ", "
     << vg(body["inertia"][1]) << ", " << vg(body["inertia"][2])
     << ". Energies are the covariant-acceleration energy ∫⟨∇_V V, ∇_V V⟩ dt and the swept energy "
-       "∫∫|ẍ|² dm dt; the ratio is to `zefran_kumar`, the least-energy motion through the same "
+       "∫∫|ẍ|² dm dt; the ratio is to `"
+    << holder(MethodRole::reference_optimum)
+    << "`, the least-energy motion through the same "
        "constraints. Residuals are the worst over the constrained parameters (position, rotation "
        "angle, velocity, angular velocity).\n\n"
     << "| method | meets constraints | residuals (r / rot / v / Ω) | energy | ratio to optimum | "
@@ -156,7 +180,7 @@ std::string method_table(const Json& e) {
   const Json& methods = e["methods"];
   // In the registry's order (results.json's object is sorted by name), then any other.
   std::vector<std::string> order;
-  for (const MethodEntry& entry : method_registry())
+  for (const Method& entry : method_registry())
     if (methods.contains(entry.name)) order.push_back(entry.name);
   for (auto it = methods.begin(); it != methods.end(); ++it)
     if (std::find(order.begin(), order.end(), it.key()) == order.end()) order.push_back(it.key());
@@ -178,10 +202,11 @@ std::string method_table(const Json& e) {
       << f3(m["path_length"]) << " | " << f3(m["max_speed"]) << " | " << f3(m["max_angular_speed"])
       << " | " << opt(m["path_deviation"], 3) << " |\n";
   }
-  if (methods.contains("zefran_kumar") && methods["zefran_kumar"]["status"] == "ok" &&
-      !methods["zefran_kumar"]["energy_error"].is_null())
+  const std::string optimum = holder(MethodRole::reference_optimum);
+  if (methods.contains(optimum) && methods[optimum]["status"] == "ok" &&
+      !methods[optimum]["energy_error"].is_null())
     r << "\nThe optimum's discretisation error (|E_K − E_2K|, the spans halved): "
-      << g3(methods["zefran_kumar"]["energy_error"]) << ".\n";
+      << g3(methods[optimum]["energy_error"]) << ".\n";
   return r.str();
 }
 
@@ -190,9 +215,11 @@ std::string method_table(const Json& e) {
 std::string energy_ratio_table(const Json& examples) {
   std::ostringstream r;
   std::vector<std::string> names;
-  for (const MethodEntry& entry : method_registry()) names.push_back(entry.name);
+  for (const Method& entry : method_registry()) names.push_back(entry.name);
+  const std::string paper_motion = holder(MethodRole::path_reference);
   r << "## The methods against the optimum\n\n"
-    << "Covariant-acceleration energy of each method relative to `zefran_kumar` (the least-energy "
+    << "Covariant-acceleration energy of each method relative to `"
+    << holder(MethodRole::reference_optimum) << "` (the least-energy "
        "motion through the same constraints, for the example's body); ✗ marks a method that "
        "misses a constraint, – one that failed.\n\n| example |";
   for (const std::string& n : names) r << " " << n << " |";
@@ -212,7 +239,7 @@ std::string energy_ratio_table(const Json& examples) {
       const double ratio = methods[n]["energy_ratio"].get<double>();
       r << " " << fmt::format("{:.3f}", ratio) << (methods[n]["meets_constraints"].get<bool>() ? "" : " ✗")
         << " |";
-      if (n == "g4_bezier") {
+      if (n == paper_motion) {
         lo = any ? std::min(lo, ratio) : ratio;
         hi = any ? std::max(hi, ratio) : ratio;
         any = true;
@@ -221,7 +248,7 @@ std::string energy_ratio_table(const Json& examples) {
     r << "\n";
   }
   if (any)
-    r << "\nThe paper's Bézier motion (`g4_bezier`) takes " << fmt::format("{:.2f}", lo) << "–"
+    r << "\nThe paper's Bézier motion (`" << paper_motion << "`) takes " << fmt::format("{:.2f}", lo) << "–"
       << fmt::format("{:.2f}", hi)
       << " times the least covariant-acceleration energy on these examples. The per-example "
          "tables above give the other metrics.\n\n";
@@ -546,15 +573,14 @@ std::string reproduction_report(const Json& results, const ReportData& data,
        "(from Rᵀ A′ − A′ᵀ R = Ω_b P + P Ω_b); they were checked against central differences with "
        "h = 1e-5. This is a standard matrix-space construction, not the optimized matrix-metric "
        "motions of Belta & Kumar and Žefran & Kumar (the paper's [34], [33]; they are the "
-       "comparison methods `belta_kumar` and `zefran_kumar`).\n"
+       "comparison methods "
+    << method_list([](const Method& m) { return m.has(MethodRole::paper_comparison); }, false)
+    << ").\n"
     << "- **the comparison methods** (the tables \"Every comparison method\"): the methods of "
        "`g4motion compare`, each built from the example's constraints (not from the Bézier "
-       "control poses): `g4_bezier` (this paper, as `g4motion solve` builds it), `g4_bspline`, "
-       "`slerp_same_poses` (= slerp above), `screw_bezier` and `product_bezier` (Lie-group de "
-       "Casteljau on SE(3) and SO(3) × R³), `belta_kumar` (Belta & Kumar [34]: the Hermite "
-       "interpolant of the 4×4 matrices projected onto SE(3) with the body's inertia) and "
-       "`zefran_kumar` (Žefran & Kumar [33]: the least covariant-acceleration energy through the "
-       "same constraints, solved numerically). The metrics are those of `g4motion compare` "
+       "control poses): "
+    << method_list([](const Method&) { return true; }, true)
+    << ". The metrics are those of `g4motion compare` "
        "(README, \"Comparing methods\"); the timings it also reports are left out here so that "
        "the package is the same on every run.\n\n"
     << "Errors in the comparison tables are Euclidean norms; pose errors are the distance of the "

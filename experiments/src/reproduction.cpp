@@ -229,33 +229,6 @@ Json sampled_paths_json(const M& m, double t0, double t1, const V3& ref) {
   return paths_json(sampled_paths(m, ref, t0, t1, kPathPlotSamples));
 }
 
-// A row of the comparison methods (compare.hpp) without its timing columns (construct_us,
-// eval_ns), which differ from run to run: the package is the same on every run.
-Json method_row_json(const MethodRow& row) {
-  Json m = Json::object();
-  m["status"] = row.ok ? "ok" : "failed";
-  if (!row.ok) {
-    m["reason"] = row.reason;
-    return m;
-  }
-  m["meets_constraints"] = row.meets_constraints;
-  m["residual_position"] = row.residual_position;
-  m["residual_rotation"] = row.residual_rotation;
-  m["residual_velocity"] = row.residual_velocity;
-  m["residual_angular_velocity"] = row.residual_angular_velocity;
-  m["energy_acc"] = row.energy_acc;
-  m["energy_ratio"] = row.energy_ratio ? Json(*row.energy_ratio) : Json();
-  m["energy_error"] = row.energy_error ? Json(*row.energy_error) : Json();
-  m["energy_swept"] = row.energy_swept;
-  m["max_speed"] = row.max_speed;
-  m["max_angular_speed"] = row.max_angular_speed;
-  m["path_length"] = row.path_length;
-  m["path_deviation"] = row.path_deviation ? Json(*row.path_deviation) : Json();
-  m["world_frame_defect"] = row.world_frame_defect;
-  m["body_frame_defect"] = row.body_frame_defect;
-  return m;
-}
-
 Json body_json(const Body& b) {
   Json inertia = Json::array();
   for (int i = 0; i < 3; ++i)
@@ -263,9 +236,6 @@ Json body_json(const Body& b) {
         Json::array({b.inertia(i, 0) + 0.0, b.inertia(i, 1) + 0.0, b.inertia(i, 2) + 0.0}));
   return {{"mass", b.mass}, {"centre", vec(b.centre)}, {"inertia", inertia}};
 }
-
-// The methods whose sampled paths the figures draw beside the three of the comparison section.
-constexpr const char* kFigureMethods[] = {"belta_kumar", "zefran_kumar"};
 
 // ---- the extension: zero end accelerations --------------------------------------------------
 
@@ -600,9 +570,11 @@ Json reproduce_example(const Json& e, const std::string& ptr) {
   out["comparison"] = comparison;
 
   // Every method of the comparison experiment (compare.hpp, as `g4motion compare` runs them) on
-  // the example's problem and body, with the same metrics; the energy ratios are to zefran_kumar.
+  // the example's problem and body, with the same metrics; the energy ratios are to the optimum.
+  // The rows leave out the timing columns, which differ from run to run: the package is the same
+  // on every run.
   std::vector<std::string> all_methods;
-  for (const MethodEntry& m : method_registry()) all_methods.push_back(m.name);
+  for (const Method& m : method_registry()) all_methods.push_back(m.name);
   CompareOptions compare_options;
   compare_options.profiles = true;
   compare_options.profile_samples = kPathPlotSamples;
@@ -610,7 +582,7 @@ Json reproduce_example(const Json& e, const std::string& ptr) {
   const ProblemResult compared = compare_problem(problem, all_methods, compare_options);
   out["body"] = body_json(problem.body);
   Json methods = Json::object();
-  for (const MethodRow& row : compared.rows) methods[row.method] = method_row_json(row);
+  for (const MethodRow& row : compared.rows) methods[row.method] = method_row_json(row, false);
   out["methods"] = methods;
 
   // Samples for the figures.
@@ -622,12 +594,11 @@ Json reproduce_example(const Json& e, const std::string& ptr) {
   samples["bezier"] = sampled_paths_json(bez, t0, t1, ref);
   samples["slerp"] = sampled_paths_json(slerp, t0, t1, ref);
   samples["matrix"] = sampled_paths_json(mat, t0, t1, ref);
-  for (const MethodProfile& p : compared.profiles) {
-    if (std::find(std::begin(kFigureMethods), std::end(kFigureMethods), p.method) ==
-        std::end(kFigureMethods))
-      continue;
-    samples[p.method] = paths_json(p.paths);
-  }
+  // The figures draw the methods the paper compares with beside the three of the comparison
+  // section.
+  for (const MethodProfile& p : compared.profiles)
+    if (find_method(p.method).has(MethodRole::paper_comparison))
+      samples[p.method] = paths_json(p.paths);
   out["samples"] = samples;
   Json frames = Json::array();
   for (std::size_t i = 0; i < npose; ++i) {

@@ -649,13 +649,13 @@ py::tuple calc(const std::string& program, bool exact) {
 
 #ifdef G4MOTION_PYTHON_HAS_EXPERIMENTS
 
-/// A motion of any registered method (experiments::ComparedMotion) with the spec's reference point
+/// A motion of any registered method (AnyMotion) with the spec's reference point
 /// (the point sample() follows by default) and the name of the method that built it.
 struct BoundCompared {
-  experiments::ComparedMotion motion;
+  AnyMotion motion;
   Vec3 reference_point = Vec3::Zero();
   std::string method;
-  std::optional<double> energy_error;  ///< zefran_kumar's discretisation error |E_K − E_2K|
+  std::optional<double> energy_error;  ///< an optimum's discretisation error |E_K − E_2K|
 };
 
 /// The problem of a spec dict, named "spec" unless told otherwise: converted as solve(spec) converts
@@ -688,7 +688,7 @@ std::vector<std::string> method_names(const py::object& methods) {
 /// constraints raises what solve() raises for them, located as io::solve locates them
 /// (io/spec.cpp): an infeasible end → InfeasibleEndError at its angular velocity, an unsupported
 /// velocity or a singular system → UnmetConstraintError, malformed constraints → InputError.
-experiments::MethodOutput construct_method(const experiments::MethodEntry& entry,
+experiments::MethodOutput construct_method(const fitting::Method& entry,
                                            const experiments::CompareProblem& problem) {
   const auto pointer_of = [](const fitting::ConstraintError& e, const char* field) {
     if (!e.index()) return std::string("/poses");
@@ -726,13 +726,13 @@ experiments::MethodOutput construct_method(const experiments::MethodEntry& entry
 }
 
 BoundCompared method_motion(const py::object& spec, const std::string& method) {
-  const experiments::MethodEntry& entry = experiments::find_method(method);
+  const fitting::Method& entry = experiments::find_method(method);
   const experiments::CompareProblem problem = compare_problem_of(spec, "spec");
   experiments::MethodOutput out = construct_method(entry, problem);
   return BoundCompared{std::move(out.motion), problem.problem.reference_point, method, out.energy_error};
 }
 
-void check_compared_parameter(const experiments::ComparedMotion& m, double t) {
+void check_compared_parameter(const AnyMotion& m, double t) {
   if (!std::isfinite(t) || t < m.t0() || t > m.t1())
     throw py::value_error("t = " + std::to_string(t) + " is outside the domain [" + std::to_string(m.t0()) +
                           ", " + std::to_string(m.t1()) + "]");
@@ -743,7 +743,7 @@ void check_compared_parameter(const experiments::ComparedMotion& m, double t) {
 /// checks and output conventions (io::sample_from_kinematics). Without the GIL.
 py::dict sample_compared(const BoundCompared& b, const py::object& ts_in, const std::optional<long long>& n,
                          const py::object& point_in) {
-  const experiments::ComparedMotion& m = b.motion;
+  const AnyMotion& m = b.motion;
   const Vec3 point = point_in.is_none() ? b.reference_point : vec3(point_in, "point");
   const std::vector<double> ts = sample_parameters(m.t0(), m.t1(), ts_in, n);
   return sample_arrays(m.t0(), m.t1(), ts, [&](double t) {
@@ -778,31 +778,12 @@ py::array_t<double> values_array(const std::vector<double>& values) {
 /// is every number of a failed row (results.csv leaves those fields empty); meets_constraints of a
 /// failed row is False.
 py::dict row_dict(const experiments::MethodRow& r) {
-  const auto number = [&](double x) -> py::object { return r.ok ? py::object(py::float_(x)) : py::none(); };
-  const auto optional_number = [&](const std::optional<double>& x) -> py::object {
-    return r.ok ? optional_object(x) : py::none();
-  };
   py::dict d;
   d["problem"] = r.problem;
   d["method"] = r.method;
   d["ok"] = r.ok;
   d["reason"] = r.reason;
-  d["residual_position"] = number(r.residual_position);
-  d["residual_rotation"] = number(r.residual_rotation);
-  d["residual_velocity"] = number(r.residual_velocity);
-  d["residual_angular_velocity"] = number(r.residual_angular_velocity);
-  d["energy_acc"] = number(r.energy_acc);
-  d["energy_ratio"] = optional_number(r.energy_ratio);
-  d["energy_swept"] = number(r.energy_swept);
-  d["max_speed"] = number(r.max_speed);
-  d["max_angular_speed"] = number(r.max_angular_speed);
-  d["path_length"] = number(r.path_length);
-  d["world_frame_defect"] = number(r.world_frame_defect);
-  d["body_frame_defect"] = number(r.body_frame_defect);
-  d["construct_us"] = number(r.construct_us);
-  d["eval_ns"] = number(r.eval_ns);
-  d["path_deviation"] = optional_number(r.path_deviation);
-  d["energy_error"] = optional_number(r.energy_error);
+  for (const auto& [column, value] : experiments::row_numbers(r)) d[py::str(std::string(column))] = optional_object(value);
   d["meets_constraints"] = r.ok && r.meets_constraints;
   return d;
 }
@@ -869,9 +850,9 @@ void bind_compare(py::module_& m) {
       .def("derivative",
            [](const BoundCompared& b, double t, int order) {
              check_compared_parameter(b.motion, t);
-             if (order < 0 || order > experiments::ComparedMotion::kMaxDerivativeOrder)
+             if (order < 0 || order > AnyMotion::kMaxDerivativeOrder)
                throw py::value_error("derivative: order must be in [0, " +
-                                     std::to_string(experiments::ComparedMotion::kMaxDerivativeOrder) +
+                                     std::to_string(AnyMotion::kMaxDerivativeOrder) +
                                      "] for a compared motion");
              return b.motion.derivative(t, order);
            },
@@ -888,7 +869,8 @@ void bind_compare(py::module_& m) {
       .def_property_readonly("reference_point", [](const BoundCompared& b) { return array3(b.reference_point); })
       .def_property_readonly("method", [](const BoundCompared& b) { return b.method; })
       .def_property_readonly("energy_error", [](const BoundCompared& b) { return optional_object(b.energy_error); },
-                             "zefran_kumar's discretisation error |E_K − E_2K| (None for the other methods).")
+                             "The discretisation error |E_K − E_2K| of the reference optimum (None for the other "
+                             "methods).")
       .def("__repr__", [](const BoundCompared& b) {
         std::ostringstream s;
         s << "ComparedMotion(method=" << b.method << ", domain=[" << b.motion.t0() << ", " << b.motion.t1()
@@ -898,11 +880,24 @@ void bind_compare(py::module_& m) {
 
   m.def("methods", [] {
     py::list out;
-    for (const experiments::MethodEntry& e : experiments::method_registry()) out.append(py::make_tuple(e.name, e.description));
+    for (const fitting::Method& e : fitting::method_registry()) out.append(py::make_tuple(e.name, e.description));
     return out;
   }, "The methods of `g4motion compare`: a list of (name, description), in the order of results.csv.");
+  m.def("method_claims", [](const std::string& name) {
+    const fitting::Method& method = fitting::find_method(name);
+    py::list roles, properties;
+    for (const fitting::MethodRole r : method.roles) roles.append(std::string(fitting::to_string(r)));
+    for (const fitting::MethodProperty p : method.properties) properties.append(std::string(fitting::to_string(p)));
+    py::dict d;
+    d["roles"] = roles;
+    d["properties"] = properties;
+    return d;
+  }, py::arg("method"),
+        "What a method of `g4motion compare` claims (fitting/methods.hpp): {'roles': [...], "
+        "'properties': [...]}, e.g. roles 'reference_optimum', 'path_reference', 'expensive' and "
+        "properties 'meets_constraints', 'world_invariant'. ValueError for an unknown method.");
   m.def("default_methods", [] { return experiments::default_methods(); },
-        "The methods compare() runs by default: every registered one but zefran_kumar.");
+        "The methods compare() runs by default: every registered one that is not expensive.");
   m.def("method_motion", &method_motion, py::arg("spec"), py::arg("method"),
         "The motion the comparison method `method` builds for a spec (a dict of the JSON structure of "
         "io/spec.hpp; its degree and motion kind are not used), a ComparedMotion. ValueError naming "

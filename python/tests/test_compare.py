@@ -48,8 +48,14 @@ def test_the_registry():
     names = [name for name, _ in g4motion.methods()]
     assert names[0] == "g4_bezier" and "zefran_kumar" in names
     assert all(isinstance(d, str) and d for _, d in g4motion.methods())
-    # The default: every registered method but the expensive optimum.
-    assert g4motion.default_methods() == [n for n in names if n != "zefran_kumar"]
+    claims = {n: g4motion.method_claims(n) for n in names}
+    # The default: every registered method that is not expensive.
+    assert g4motion.default_methods() == [n for n in names if "expensive" not in claims[n]["roles"]]
+    # One reference optimum and one path reference.
+    for role in ("reference_optimum", "path_reference"):
+        assert sum(role in c["roles"] for c in claims.values()) == 1
+    with pytest.raises(ValueError):
+        g4motion.method_claims("no_such_method")
 
 
 def test_g4_bezier_is_the_solve_motion(spec1):
@@ -223,7 +229,7 @@ def test_default_methods_and_profiles(spec3):
     ref = np.array(spec3["reference_point"], dtype=float)
     for r in rows:
         assert r["ok"], r["reason"]
-        assert r["energy_ratio"] is None  # zefran_kumar not run
+        assert r["energy_ratio"] is None  # the optimum (expensive) not run
         p = r["profile"]
         n = len(p["t"])
         assert p["position"].shape == (n, 3) and p["axes"].shape == (3, n, 3)
@@ -231,7 +237,8 @@ def test_default_methods_and_profiles(spec3):
         s = g4motion.method_motion(spec3, r["method"]).sample(p["t"])
         np.testing.assert_allclose(p["position"], s["position"], rtol=0, atol=1e-9)
         np.testing.assert_allclose(p["speed"], np.linalg.norm(s["velocity"], axis=1), rtol=1e-9, atol=1e-9)
-        assert r["meets_constraints"] == (r["method"] != "slerp_same_poses")
+        claimed = "meets_constraints" in g4motion.method_claims(r["method"])["properties"]
+        assert r["meets_constraints"] == claimed
     assert np.allclose(rows[0]["profile"]["position"][0],
                        g4motion.Pose.from_position_axis_angle(spec3["poses"][0]["position"], spec3["poses"][0]["axis"],
                                                               spec3["poses"][0]["angle"]).transform(ref))

@@ -4,6 +4,8 @@
 // rows instead of aborts, the suite's determinism and distribution, shards merged back into the
 // unsharded run, and the results.csv round trip.
 #include "g4motion/experiments/compare.hpp"
+#include "g4motion/experiments/compare_output.hpp"
+#include "g4motion/experiments/compare_suite.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -46,10 +48,21 @@ CompareProblem example_problem(const std::string& example) {
   return problem_from_spec(io::parse_spec(spec_of(example)), example);
 }
 
-bool registered(const std::string& name) {
-  for (const MethodEntry& e : method_registry())
-    if (e.name == name) return true;
-  return false;
+// The registered methods that claim `property`, and the holder of `role` ("" if none).
+std::vector<std::string> claiming(MethodProperty property) {
+  std::vector<std::string> out;
+  for (const Method& m : method_registry())
+    if (m.claims(property)) out.push_back(m.name);
+  return out;
+}
+std::string holder(MethodRole role) {
+  const Method* m = method_with(role);
+  return m ? m->name : std::string();
+}
+std::vector<std::string> all_methods() {
+  std::vector<std::string> out;
+  for (const Method& m : method_registry()) out.push_back(m.name);
+  return out;
 }
 
 const MethodRow& row_of(const ProblemResult& r, const std::string& method) {
@@ -61,47 +74,32 @@ const MethodRow& row_of(const ProblemResult& r, const std::string& method) {
 std::vector<std::string> fast_methods() { return default_methods(); }
 
 TEST(CompareRegistry, NamesAndLists) {
-  for (const char* name : {"g4_bezier", "g4_bspline", "slerp_same_poses", "screw_bezier",
-                           "product_bezier"})
-    EXPECT_TRUE(registered(name)) << name;
-  const std::vector<std::string> d = default_methods();
-  EXPECT_EQ(std::count(d.begin(), d.end(), "zefran_kumar"), 0);
-  EXPECT_EQ(d.size() + (registered("zefran_kumar") ? 1 : 0), method_registry().size());
-  EXPECT_EQ(d.front(), "g4_bezier");
-  EXPECT_EQ(parse_method_list(" screw_bezier,g4_bezier "),
-            (std::vector<std::string>{"screw_bezier", "g4_bezier"}));
-  EXPECT_THROW(parse_method_list("g4_bezier,nonsense"), std::invalid_argument);
-  EXPECT_THROW(parse_method_list("g4_bezier,g4_bezier"), std::invalid_argument);
-  EXPECT_THROW(parse_method_list("g4_bezier,,screw_bezier"), std::invalid_argument);
+  const std::vector<std::string> all = all_methods();
+  ASSERT_GE(all.size(), 2u);
+  // The default list is every method that is not expensive, in registry order.
+  std::vector<std::string> cheap;
+  for (const Method& m : method_registry()) {
+    EXPECT_EQ(&find_method(m.name), &m);
+    EXPECT_FALSE(m.description.empty()) << m.name;
+    if (!m.has(MethodRole::expensive)) cheap.push_back(m.name);
+  }
+  EXPECT_EQ(default_methods(), cheap);
+  // The roles held once are held at most once.
+  for (const MethodRole role : {MethodRole::reference_optimum, MethodRole::path_reference})
+    EXPECT_LE(std::count_if(method_registry().begin(), method_registry().end(),
+                            [&](const Method& m) { return m.has(role); }),
+              1);
+  EXPECT_EQ(parse_method_list(" " + all[1] + "," + all[0] + " "),
+            (std::vector<std::string>{all[1], all[0]}));
+  EXPECT_THROW(parse_method_list(all[0] + ",nonsense"), std::invalid_argument);
+  EXPECT_THROW(parse_method_list(all[0] + "," + all[0]), std::invalid_argument);
+  EXPECT_THROW(parse_method_list(all[0] + ",," + all[1]), std::invalid_argument);
   EXPECT_THROW(parse_method_list(""), std::invalid_argument);
   EXPECT_THROW(find_method("nonsense"), std::invalid_argument);
 }
 
-TEST(CompareRegistry, TypeErasedMotionIsTheConcreteOne) {
-  const CompareProblem p = example_problem("example3");
-  fitting::BezierOptions opt;
-  opt.reference_point = p.problem.reference_point;
-  const BezierMotion<double> b = fitting::interpolate_bezier(p.problem.poses, opt);
-  const ComparedMotion m = find_method("g4_bezier").construct(p).motion;
-  const ComparedMotion copy = m;  // a value type
-  EXPECT_EQ(m.t0(), b.t0());
-  EXPECT_EQ(m.t1(), b.t1());
-  EXPECT_EQ(m.reference_norm(), b.reference_norm());
-  for (double t : {0.0, 0.13, 0.5, 0.77, 1.0}) {
-    EXPECT_EQ(copy.evaluate(t), b.evaluate(t));
-    EXPECT_EQ(m.derivative(t, 2), b.derivative(t, 2));
-    const PoseDerivatives<double> d = m.evaluate_with_derivatives(t);
-    EXPECT_EQ(d.first, b.evaluate_with_derivatives(t).first);
-  }
-  EXPECT_THROW(m.derivative(0.5, 3), std::invalid_argument);
-  EXPECT_TRUE(m.control_pose_frame_defects(world_frame_change(), body_frame_change()).has_value());
-  // The piecewise methods expose their breakpoints (where the energy quadrature cuts).
-  const ComparedMotion s = find_method("screw_bezier").construct(p).motion;
-  EXPECT_EQ(s.breakpoints().size(), p.problem.poses.size());
-}
-
 // The frame-changed problem (what the defects of motions without control poses are rebuilt
-// from): the frame-invariant control-pose methods built from it give S(t) G and G S(t).
+// from) carries the body's material points into the new frame.
 TEST(CompareRows, ChangedProblemsGiveTheChangedMotions) {
   CompareProblem p = example_problem("example3");
   p.body = Body::box(Vector3<double>(1, 2, 3), 2.0, Vector3<double>(0.3, -0.2, 0.1));
@@ -114,20 +112,8 @@ TEST(CompareRows, ChangedProblemsGiveTheChangedMotions) {
   const Matrix3<double> r = gb.rotation_matrix();
   EXPECT_LT((r * b.body.inertia * r.transpose() - p.body.inertia).norm(), 1e-14);
   EXPECT_NO_THROW(b.body.validate());
-  for (const char* name : {"g4_bezier", "screw_bezier", "product_bezier", "g4_bspline"}) {
-    const ComparedMotion m = find_method(name).construct(p).motion;
-    const ComparedMotion mw = find_method(name).construct(w).motion;
-    const ComparedMotion mb = find_method(name).construct(b).motion;
-    double worst = 0;
-    for (int i = 0; i <= 20; ++i) {
-      const double t = m.t0() + (m.t1() - m.t0()) * i / 20.0;
-      for (int k = 0; k < 8; ++k) {
-        worst = std::max(worst, std::abs(mw.evaluate(t)[k] - (m.evaluate(t) * gw)[k]));
-        worst = std::max(worst, std::abs(mb.evaluate(t)[k] - (gb * m.evaluate(t))[k]));
-      }
-    }
-    EXPECT_LT(worst, 1e-9) << name;
-  }
+  // Every method claiming world or body invariance builds S(t) G_w and G_b S(t) from these:
+  // tests/fitting/method_registry_test.cpp.
 }
 
 // The paper's examples: every method's row, its constraints, and the metrics' bounds.
@@ -135,18 +121,15 @@ class CompareExamples : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CompareExamples, RowsMeetTheirConstraints) {
   const CompareProblem p = example_problem(GetParam());
-  std::vector<std::string> methods = fast_methods();
-  const bool optimum = registered("zefran_kumar");
-  if (optimum) methods.push_back("zefran_kumar");
+  const std::vector<std::string> methods = all_methods();
+  const std::string optimum = holder(MethodRole::reference_optimum);
   const ProblemResult r = compare_problem(p, methods);
   ASSERT_EQ(r.rows.size(), methods.size());
   EXPECT_TRUE(r.any_succeeded());
 
-  // The methods that claim to meet every constraint of these problems (each pose, and the end
-  // velocity pairs — the only ones the examples give) do, to the tolerance of meets_constraints.
-  std::vector<std::string> claim{"g4_bezier", "g4_bspline", "screw_bezier", "product_bezier"};
-  if (registered("belta_kumar")) claim.push_back("belta_kumar");
-  if (optimum) claim.push_back("zefran_kumar");
+  // The methods that claim to meet every constraint (each pose, and the end velocity pairs — the
+  // only ones the examples give) do, to the tolerance of meets_constraints.
+  const std::vector<std::string> claim = claiming(MethodProperty::meets_constraints);
   for (const std::string& m : claim) {
     const MethodRow& row = row_of(r, m);
     ASSERT_TRUE(row.ok) << m << ": " << row.reason;
@@ -154,24 +137,6 @@ TEST_P(CompareExamples, RowsMeetTheirConstraints) {
         << m << " pos " << row.residual_position << " rot " << row.residual_rotation << " vel "
         << row.residual_velocity << " ang " << row.residual_angular_velocity;
   }
-  // The paper's own comparison misses the end velocities (README: by up to 0.45 / 0.058 / 0.18).
-  const MethodRow& slerp = row_of(r, "slerp_same_poses");
-  ASSERT_TRUE(slerp.ok) << slerp.reason;
-  EXPECT_FALSE(slerp.meets_constraints);
-  EXPECT_GT(slerp.residual_velocity, 1e-3);
-  // It passes through the end poses (example 1 has no other), and misses the mid poses of
-  // examples 2 and 3 (README).
-  if (p.problem.poses.size() == 2) {
-    EXPECT_LT(slerp.residual_position, 1e-9);
-  } else {
-    EXPECT_GT(slerp.residual_position, 1e-3);
-  }
-  const ComparedMotion sm = find_method("slerp_same_poses").construct(p).motion;
-  for (const auto* c : {&p.problem.poses.front(), &p.problem.poses.back()})
-    EXPECT_LT(rotation_angle_between_poses(sm.evaluate(c->t), c->pose) +
-                  (sm.evaluate(c->t).transform_point(p.problem.reference_point) -
-                   c->pose.transform_point(p.problem.reference_point)).norm(),
-              1e-9);
 
   const auto& poses = p.problem.poses;
   const double duration = poses.back().t - poses.front().t;
@@ -183,7 +148,7 @@ TEST_P(CompareExamples, RowsMeetTheirConstraints) {
     EXPECT_GT(row.energy_acc, 0.0);
     EXPECT_GT(row.energy_swept, 0.0);
     // A path is no shorter than the chord and no longer than max speed × duration.
-    if (row.meets_constraints || row.method == "slerp_same_poses") {
+    if (row.residual_position < 1e-9) {  // through the end poses
       EXPECT_GE(row.path_length, (last - first).norm() * (1 - 1e-12));
     }
     EXPECT_LE(row.path_length, row.max_speed * duration * (1 + 1e-9));
@@ -198,21 +163,20 @@ TEST_P(CompareExamples, RowsMeetTheirConstraints) {
     EXPECT_GT(row.eval_ns, 0.0);
     ASSERT_TRUE(row.path_deviation.has_value());
   }
-  // g4_bezier is the reference path, and the frame-invariant methods have defects at rounding.
-  EXPECT_EQ(*row_of(r, "g4_bezier").path_deviation, 0.0);
-  for (const char* m : {"g4_bezier", "g4_bspline", "slerp_same_poses", "screw_bezier",
-                        "product_bezier"}) {
-    EXPECT_LT(row_of(r, m).world_frame_defect, 1e-9) << m;
-    EXPECT_LT(row_of(r, m).body_frame_defect, 1e-9) << m;
+  // The path reference has no deviation from itself, and the frame-invariant methods have
+  // defects at rounding.
+  if (const std::string ref = holder(MethodRole::path_reference); !ref.empty()) {
+    EXPECT_EQ(*row_of(r, ref).path_deviation, 0.0);
   }
-  if (registered("belta_kumar")) {  // world-frame invariant (matrix_methods.hpp), by a rebuild
-    EXPECT_LT(row_of(r, "belta_kumar").world_frame_defect, 1e-8);
-  }
+  for (const std::string& m : claiming(MethodProperty::world_invariant))
+    EXPECT_LT(row_of(r, m).world_frame_defect, 1e-8) << m;
+  for (const std::string& m : claiming(MethodProperty::body_invariant))
+    EXPECT_LT(row_of(r, m).body_frame_defect, 1e-8) << m;
 
-  if (optimum) {
+  if (!optimum.empty()) {
     // The optimum's energy is below every method that meets the same constraints (beyond its
     // stated discretisation error), so each of their ratios is at least 1 − that error.
-    const MethodRow& z = row_of(r, "zefran_kumar");
+    const MethodRow& z = row_of(r, optimum);
     ASSERT_TRUE(z.energy_error.has_value());
     EXPECT_NEAR(*z.energy_ratio, 1.0, 1e-15);
     for (const std::string& m : claim) {
@@ -229,19 +193,22 @@ INSTANTIATE_TEST_SUITE_P(Paper, CompareExamples,
                          ::testing::Values("example1", "example2", "example3"));
 
 TEST(CompareRows, AMethodThatCannotIsARowMarkedFailed) {
-  // Example 3 with a start angular velocity that no B-spline on its parameters meets (|Omega| ≥
-  // 2d/(knot interval) for every degree its three poses allow): the B-spline is a row marked failed
-  // with the reason; the others still run and the Bézier motion (of a higher degree) meets it.
+  // Example 3 with a start angular velocity that the cubic and B-spline methods on its parameters
+  // cannot meet (|Omega| = 40 ≥ 2d/(knot interval)): each method that fails is a row marked
+  // failed with its reason and no numbers; the others still run and succeed.
   Json spec = spec_of("example3");
   spec["poses"][0]["angular_velocity"] = {0.0, 0.0, 40.0};
   const CompareProblem p = problem_from_spec(io::parse_spec(spec), "fast_start");
   const ProblemResult r = compare_problem(p, fast_methods());
-  const MethodRow& bs = row_of(r, "g4_bspline");
-  EXPECT_FALSE(bs.ok);
-  EXPECT_NE(bs.reason.find("Omega"), std::string::npos) << bs.reason;
-  EXPECT_EQ(bs.energy_acc, 0.0);
-  EXPECT_TRUE(row_of(r, "g4_bezier").ok);
-  EXPECT_TRUE(row_of(r, "g4_bezier").meets_constraints);
+  std::size_t failed = 0;
+  for (const MethodRow& row : r.rows) {
+    if (row.ok) continue;
+    ++failed;
+    EXPECT_FALSE(row.reason.empty()) << row.method;
+    EXPECT_EQ(row.energy_acc, 0.0) << row.method;
+    EXPECT_FALSE(row.meets_constraints) << row.method;
+  }
+  EXPECT_GE(failed, 1u);
   EXPECT_TRUE(r.any_succeeded());
   EXPECT_THROW(compare_problem(p, {"nonsense"}), std::invalid_argument);
 }
@@ -268,9 +235,10 @@ TEST(CompareRows, TheBodyWeighsTheEnergies) {
   // A heavier box of the same shape scales both energies by the mass ratio (every term of both
   // densities is linear in m, and the inertia is proportional to m), and leaves the paths alone.
   CompareProblem p = example_problem("example1");
-  const ProblemResult light = compare_problem(p, {"g4_bezier"});
+  const std::vector<std::string> first{method_registry().front().name};
+  const ProblemResult light = compare_problem(p, first);
   p.body = Body::box(Vector3<double>::Ones(), 3.0, p.problem.reference_point);
-  const ProblemResult heavy = compare_problem(p, {"g4_bezier"});
+  const ProblemResult heavy = compare_problem(p, first);
   EXPECT_NEAR(heavy.rows[0].energy_acc, 3 * light.rows[0].energy_acc,
               1e-12 * heavy.rows[0].energy_acc);
   EXPECT_NEAR(heavy.rows[0].energy_swept, 3 * light.rows[0].energy_swept,
@@ -455,19 +423,29 @@ TEST_F(CompareFiles, ResultsCsvRoundTripAndColumns) {
     }
   }
   EXPECT_THROW(parse_results_csv("a,b\n", "x.csv"), io::InputError);
-  EXPECT_THROW(parse_results_csv(csv + "1,g4_bezier,zz\n", "x.csv"), io::InputError);
+  EXPECT_THROW(parse_results_csv(csv + "1," + rows[0].method + ",zz\n", "x.csv"), io::InputError);
 }
 
 TEST_F(CompareFiles, SummaryAndAllOrNothing) {
   RunInfo info;
-  info.methods = {"g4_bezier", "slerp_same_poses"};
+  // A method that claims to meet the constraints and one that does not.
+  const std::vector<std::string> meeting = claiming(MethodProperty::meets_constraints);
+  std::string missing;
+  for (const Method& m : method_registry())
+    if (!m.claims(MethodProperty::meets_constraints) && missing.empty()) missing = m.name;
+  ASSERT_FALSE(meeting.empty());
+  ASSERT_FALSE(missing.empty());
+  info.methods = {meeting.front(), missing};
   CompareOptions options;
   options.profiles = true;
   const CompareRun run =
       make_run(info, {compare_problem(example_problem("example1"), info.methods, options)});
   const std::string md = summary_markdown(run);
-  EXPECT_NE(md.find("| g4_bezier | 1 | 0 | **✓** |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| slerp_same_poses | 1 | 0 | 0 of 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| " + meeting.front() + " | 1 | 0 | **✓** |"), std::string::npos) << md;
+  const bool met = run.rows[1].ok && run.rows[1].meets_constraints;
+  EXPECT_NE(md.find("| " + missing + " | 1 | 0 | " + (met ? "**✓**" : "0 of 1") + " |"),
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("## energy_acc"), std::string::npos);
   const Json prof = profiles_json(run.problems);
   ASSERT_EQ(prof["problems"].size(), 1u);

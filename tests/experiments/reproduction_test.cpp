@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "g4motion/experiments/compare.hpp"
+#include "g4motion/experiments/compare_output.hpp"
 #include "g4motion/experiments/report.hpp"
 #include "g4motion/fitting/interpolation.hpp"
 #include "g4motion/io/errors.hpp"
@@ -134,12 +135,14 @@ TEST(Reproduction, EveryComparisonMethodRunsAndTheOptimumHasTheLeastEnergy) {
   for (const auto& [name, e] : reproduction().results["examples"].items()) {
     const Json& methods = e["methods"];
     ASSERT_EQ(methods.size(), method_registry().size()) << name;
-    for (const MethodEntry& entry : method_registry()) {
+    for (const Method& entry : method_registry()) {
       ASSERT_TRUE(methods.contains(entry.name)) << name << " " << entry.name;
       EXPECT_EQ(methods[entry.name]["status"], "ok") << name << " " << entry.name;
       EXPECT_FALSE(methods[entry.name].contains("construct_us")) << "timings vary between runs";
     }
-    const Json& opt = methods["zefran_kumar"];
+    const Method* optimum = method_with(MethodRole::reference_optimum);
+    ASSERT_NE(optimum, nullptr);
+    const Json& opt = methods[optimum->name];
     const double e_opt = opt["energy_acc"].get<double>();
     const double err = opt["energy_error"].get<double>();
     EXPECT_DOUBLE_EQ(opt["energy_ratio"].get<double>(), 1.0) << name;
@@ -147,23 +150,24 @@ TEST(Reproduction, EveryComparisonMethodRunsAndTheOptimumHasTheLeastEnergy) {
     for (const auto& [method, m] : methods.items()) {
       EXPECT_DOUBLE_EQ(m["energy_ratio"].get<double>(),
                        m["energy_acc"].get<double>() / e_opt) << name << " " << method;
-      // Every method is built from the example's constraints and meets them, except the slerp on
-      // the Bézier control poses, which misses the end velocities (the paper's own comparison).
-      const bool slerp = method == "slerp_same_poses";
-      EXPECT_EQ(m["meets_constraints"].get<bool>(), !slerp) << name << " " << method;
-      if (slerp) {
+      // Every method that claims to meet the constraints does (the others — the slerp on the
+      // Bézier control poses, the paper's own comparison — miss the end velocities).
+      const bool claims = find_method(method).claims(MethodProperty::meets_constraints);
+      EXPECT_EQ(m["meets_constraints"].get<bool>(), claims) << name << " " << method;
+      if (!claims) {
         EXPECT_GT(m["residual_velocity"].get<double>(), 1e-3) << name;
       }
       // Nothing that meets the constraints has less energy than the optimum beyond its
       // discretisation error.
-      if (!slerp) {
+      if (claims) {
         EXPECT_GE(m["energy_acc"].get<double>(), e_opt - 2 * err) << name << " " << method;
       }
       EXPECT_LE(m["world_frame_defect"].get<double>(), 1e-9) << name << " " << method;
     }
-    // g4_bezier is the motion of the reproduction: its row is that motion's (independent of the
-    // compare path: the energy by metrics.hpp's default quadrature on the solved control poses).
-    const Json& bz = methods["g4_bezier"];
+    // The path reference is the paper's motion, the motion of the reproduction: its row is that
+    // motion's (independent of the compare path: the energy by metrics.hpp's default quadrature
+    // on the solved control poses).
+    const Json& bz = methods[method_with(MethodRole::path_reference)->name];
     std::vector<Pose<double>> poses;
     for (const Json& p : e["control_poses"]) {
       Pose<double> q;
@@ -179,10 +183,13 @@ TEST(Reproduction, EveryComparisonMethodRunsAndTheOptimumHasTheLeastEnergy) {
                 1e-3 * bz["path_length"].get<double>()) << name;
     EXPECT_EQ(bz["path_deviation"].get<double>(), 0.0) << name;
     EXPECT_NEAR(e["body"]["mass"].get<double>(), body.mass, 0.0) << name;
-    // The figures get the paths of the two methods from the literature.
-    for (const char* m : {"belta_kumar", "zefran_kumar"})
-      EXPECT_EQ(e["samples"][m]["reference"].size(), e["samples"]["bezier"]["reference"].size())
-          << name << " " << m;
+    // The figures get the paths of the methods the paper compares with.
+    for (const Method& m : method_registry()) {
+      if (!m.has(MethodRole::paper_comparison)) continue;
+      EXPECT_EQ(e["samples"][m.name]["reference"].size(),
+                e["samples"]["bezier"]["reference"].size())
+          << name << " " << m.name;
+    }
   }
   // Example 1's block is the document's (sides 1, 2, 3, mass 1): I = m/12 (b² + c², a² + c², a² + b²).
   const Json& inertia = reproduction().results["examples"]["example1"]["body"]["inertia"];

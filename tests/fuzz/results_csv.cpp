@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "g4motion/experiments/compare.hpp"
+#include "g4motion/experiments/compare_output.hpp"
 #include "g4motion/io/errors.hpp"
 
 namespace {
