@@ -12,7 +12,12 @@ set(_lib_cli g4motion_cli)
 # processor without a wider instruction set the limit changes nothing, and the run repeats).
 set(_isa_layers algebra motion)
 set(_isa_values generic avx2 avx512)
-set(_env "G4MOTION_BIN=${PROJECT_BINARY_DIR}/experiments/g4motion;G4MOTION_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+# The environment of the discovered tests. gtest_discover_tests re-splits a list-valued property
+# into separate words (an ENVIRONMENT "A=1;B=2" sets A only and a property named "B=2"), so each
+# property carries one value: the source tree through ENVIRONMENT_MODIFICATION, the command line's
+# path or the kernel cap through ENVIRONMENT.
+set(_source_env "G4MOTION_SOURCE_DIR=set:${PROJECT_SOURCE_DIR}")
+set(_bin_env "G4MOTION_BIN=${PROJECT_BINARY_DIR}/experiments/g4motion")
 foreach(layer algebra motion fitting io experiments cli)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   if(NOT _srcs)
@@ -24,10 +29,11 @@ foreach(layer algebra motion fitting io experiments cli)
   if(layer IN_LIST _isa_layers)
     foreach(isa ${_isa_values})
       gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 120 TEST_SUFFIX ".isa_${isa}"
-        PROPERTIES ENVIRONMENT "${_env};G4MOTION_ISA=${isa}")
+        PROPERTIES ENVIRONMENT "G4MOTION_ISA=${isa}" ENVIRONMENT_MODIFICATION "${_source_env}")
     endforeach()
   else()
-    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT "${_env}")
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT "${_bin_env}"
+      ENVIRONMENT_MODIFICATION "${_source_env}")
   endif()
   if(layer STREQUAL "cli")
     add_dependencies(test_${layer} g4motion)
