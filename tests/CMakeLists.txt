@@ -73,3 +73,12 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT G4MOTION_SANITIZE AND G4MOTION_IN
     set_tests_properties(consumer_find_package_clang PROPERTIES LABELS consumer TIMEOUT 900 PROCESSORS 2)
   endif()
 endif()
+
+# Every repository path that README.md, python/README.md and docs/ name exists
+# (scripts/check_docs_paths.py).
+find_program(G4MOTION_PYTHON3 python3)
+if(G4MOTION_PYTHON3)
+  add_test(NAME docs_paths
+    COMMAND ${G4MOTION_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_docs_paths.py)
+  set_tests_properties(docs_paths PROPERTIES LABELS docs)
+endif()
