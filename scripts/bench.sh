@@ -13,7 +13,7 @@ mkdir -p build/bench
 build/release/experiments/g4motion_bench \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_out=build/bench/benchmarks.json --benchmark_out_format=json "$@"
-# The algebra targets again with the run-time kernels limited (see README, Speed), so that the
+# The algebra targets again with the run-time kernels limited (docs/speed.md), so that the
 # ratios of machines without AVX-512 (or without AVX2) can be read off this one.
 limited=()
 for isa in avx2 generic; do

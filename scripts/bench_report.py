@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Turns Google Benchmark JSON into the README's table: each target of the issues as a ratio of two
+"""Turns Google Benchmark JSON into the tables of docs/speed.md: each speed target as a ratio of two
 benchmarks measured in the same run (medians of the repetitions, real time).
 
 Usage: bench_report.py MAIN.json [LIMITED.json ...] — each further file is a run of the algebra

@@ -109,7 +109,8 @@ template <class Residual>
 EndFitResult fit_unit_pose(Residual* residual, const Pose<double>& initial) {
   std::array<double, 8> x = initial.normalized().coefficients();
   ceres::Problem problem;
-  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Residual, 6, 8>(residual), nullptr, x.data());
+  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Residual, 6, 8>(residual), nullptr,
+                           x.data());
   problem.SetManifold(x.data(), new PoseManifold);
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options(100), &problem, &summary);
@@ -165,14 +166,16 @@ bool PoseManifold::MinusJacobian(const double* x, double* jac) const {
 }
 
 EndFitResult fit_end_control_pose(const Pose<double>& s0, const Vector3<double>& p,
-                                  const Vector3<double>& v, const Vector3<double>& omega, double rate,
-                                  const Pose<double>& initial) {
+                                  const Vector3<double>& v, const Vector3<double>& omega,
+                                  double rate, const Pose<double>& initial) {
   return fit_unit_pose(new EndResidual{s0, p, v, omega, rate}, initial);
 }
 
-EndFitResult fit_second_end_control_pose(const Pose<double>& s0, const Pose<double>& s1, const Vector3<double>& p,
-                                         const Vector3<double>& a, const Vector3<double>& alpha, double rate,
-                                         const SecondEndRates& second, const Pose<double>& initial) {
+EndFitResult fit_second_end_control_pose(const Pose<double>& s0, const Pose<double>& s1,
+                                         const Vector3<double>& p, const Vector3<double>& a,
+                                         const Vector3<double>& alpha, double rate,
+                                         const SecondEndRates& second,
+                                         const Pose<double>& initial) {
   return fit_unit_pose(new SecondEndResidual{s0, s1, p, a, alpha, rate, second}, initial);
 }
 
@@ -191,7 +194,8 @@ struct EnergySetup {
 
 std::vector<Vector3<double>> default_body(const EnergyOptions& e, const Vector3<double>& p) {
   if (!e.body_points.empty()) return e.body_points;
-  return {p, p + Vector3<double>::UnitX(), p + Vector3<double>::UnitY(), p + Vector3<double>::UnitZ()};
+  return {p, p + Vector3<double>::UnitX(), p + Vector3<double>::UnitY(),
+          p + Vector3<double>::UnitZ()};
 }
 
 template <class T>
@@ -208,22 +212,25 @@ std::vector<Pose<T>> control_poses(const EnergySetup& s, const T* start, const T
       known.push_back(s.c.back().pose.cast<T>());
     } else if (i == 1 && L.start_twist) {
       const Twist& w = *s.c.front().twist;
-      known.push_back(end_control_pose_family(s.c.front().pose.cast<T>(), p, Vector3<T>(w.velocity.cast<T>()),
+      known.push_back(end_control_pose_family(s.c.front().pose.cast<T>(), p,
+                                              Vector3<T>(w.velocity.cast<T>()),
                                               Vector3<T>(w.angular_velocity.cast<T>()), T(s.rate),
                                               EndFreeParts<T>{start[0], start[1]}));
     } else {
       const Twist& w = *s.c.back().twist;
-      known.push_back(far_end_control_pose_family(s.c.back().pose.cast<T>(), p, Vector3<T>(w.velocity.cast<T>()),
-                                                  Vector3<T>(w.angular_velocity.cast<T>()), T(s.rate),
-                                                  EndFreeParts<T>{end[0], end[1]}));
+      known.push_back(far_end_control_pose_family(
+          s.c.back().pose.cast<T>(), p, Vector3<T>(w.velocity.cast<T>()),
+          Vector3<T>(w.angular_velocity.cast<T>()), T(s.rate), EndFreeParts<T>{end[0], end[1]}));
     }
   }
   std::vector<Pose<T>> all(static_cast<std::size_t>(n + 1), Pose<T>::zero());
-  for (std::size_t j = 0; j < L.known.size(); ++j) all[static_cast<std::size_t>(L.known[j])] = known[j];
+  for (std::size_t j = 0; j < L.known.size(); ++j)
+    all[static_cast<std::size_t>(L.known[j])] = known[j];
   for (std::size_t a = 0; a < L.unknown.size(); ++a) {
     const Eigen::Index ia = static_cast<Eigen::Index>(a);
     Pose<T> q = Pose<T>::zero();
-    for (std::size_t j = 0; j < known.size(); ++j) q += known[j] * T(L.from_known(ia, static_cast<Eigen::Index>(j)));
+    for (std::size_t j = 0; j < known.size(); ++j)
+      q += known[j] * T(L.from_known(ia, static_cast<Eigen::Index>(j)));
     for (std::size_t j = 0; j < L.rhs.size(); ++j)
       q += L.rhs[j].cast<T>() * T(L.from_rhs(ia, static_cast<Eigen::Index>(j)));
     for (std::size_t j = 0; j < z.size(); ++j) {
@@ -286,11 +293,12 @@ EnergyFitResult fit_bezier_energy(std::span<const PoseConstraint> constraints,
                                   const BezierOptions& options, const EnergyOptions& energy) {
   for (std::size_t i = 0; i < constraints.size(); ++i)
     if (constraints[i].rate)
-      throw ConstraintError(ConstraintError::Kind::unsupported,
-                            "constraint " + std::to_string(i) +
-                                ": the energy fit varies the Theorem 5.1 family only; accelerations are not "
-                                "among its constraints",
-                            i);
+      throw ConstraintError(
+          ConstraintError::Kind::unsupported,
+          "constraint " + std::to_string(i) +
+              ": the energy fit varies the Theorem 5.1 family only; accelerations are not "
+              "among its constraints",
+          i);
   const BezierMotion<double> closed = interpolate_bezier(constraints, options);
   EnergySetup s;
   validate_constraints(constraints);
@@ -305,10 +313,12 @@ EnergyFitResult fit_bezier_energy(std::span<const PoseConstraint> constraints,
   // Start from the closed form: the unit roots (or the requested family members) and the
   // smoothest null-space coefficients.
   const std::size_t c0 = 0, c1 = s.c.size() - 1;
-  auto unit = [&](std::size_t i, bool far, const std::optional<EndFreeParts<double>>& free, EndRoot root) {
+  auto unit = [&](std::size_t i, bool far, const std::optional<EndFreeParts<double>>& free,
+                  EndRoot root) {
     if (free) return *free;
     const Twist& w = *s.c[i].twist;
-    return far ? unit_free_parts(Vector3<double>(-w.velocity), Vector3<double>(-w.angular_velocity), s.rate, root)
+    return far ? unit_free_parts(Vector3<double>(-w.velocity), Vector3<double>(-w.angular_velocity),
+                                 s.rate, root)
                : unit_free_parts(w.velocity, w.angular_velocity, s.rate, root);
   };
   std::array<double, 2> start{1, 0}, end{1, 0};
@@ -363,15 +373,17 @@ EnergyFitResult fit_bezier_energy(std::span<const PoseConstraint> constraints,
 
   std::vector<const double*> zp;
   for (auto& zj : z) zp.push_back(zj.data());
-  out.optimum = BezierMotion<double>(control_poses<double>(s, start.data(), end.data(), zp), s.layout.t0, s.layout.t1);
+  out.optimum = BezierMotion<double>(control_poses<double>(s, start.data(), end.data(), zp),
+                                     s.layout.t0, s.layout.t1);
   out.energy_optimum = motion_energy(out.optimum, energy, s.p);
   out.relative_excess = (out.energy_closed_form - out.energy_optimum) / out.energy_optimum;
   out.start_free = {start[0], start[1]};
   out.end_free = {end[0], end[1]};
   for (std::size_t i = 0; i < closed.control_poses().size(); ++i)
     for (int q = 0; q < 8; ++q)
-      out.control_pose_distance = std::max(
-          out.control_pose_distance, std::abs(closed.control_poses()[i][q] - out.optimum.control_poses()[i][q]));
+      out.control_pose_distance =
+          std::max(out.control_pose_distance,
+                   std::abs(closed.control_poses()[i][q] - out.optimum.control_poses()[i][q]));
   return out;
 }
 

@@ -28,15 +28,18 @@ void validate_constraints(std::span<const PoseConstraint> c) {
     if (!std::isfinite(c[i].t)) throw ConstraintError(K::invalid, at(i) + ": t is not finite", i);
     if (i > 0 && !(c[i].t > c[i - 1].t))
       throw ConstraintError(K::invalid, at(i) + ": t must be strictly increasing", i);
-    if (!c[i].pose.is_finite()) throw ConstraintError(K::invalid, at(i) + ": pose is not finite", i);
+    if (!c[i].pose.is_finite())
+      throw ConstraintError(K::invalid, at(i) + ": pose is not finite", i);
     if (!(c[i].pose.norm().scalar > 0))
       throw ConstraintError(K::invalid, at(i) + ": pose has zero weight", i);
     if (c[i].twist && !(finite3(c[i].twist->velocity) && finite3(c[i].twist->angular_velocity)))
       throw ConstraintError(K::invalid, at(i) + ": velocity is not finite", i);
     if (c[i].rate && !c[i].twist)
-      throw ConstraintError(K::invalid, at(i) + ": an acceleration needs the velocities at the same pose", i, 0,
+      throw ConstraintError(K::invalid,
+                            at(i) + ": an acceleration needs the velocities at the same pose", i, 0,
                             true);
-    if (c[i].rate && !(finite3(c[i].rate->acceleration) && finite3(c[i].rate->angular_acceleration)))
+    if (c[i].rate &&
+        !(finite3(c[i].rate->acceleration) && finite3(c[i].rate->angular_acceleration)))
       throw ConstraintError(K::invalid, at(i) + ": acceleration is not finite", i, 0, true);
   }
 }
@@ -84,7 +87,8 @@ int minimal_bezier_degree(std::span<const PoseConstraint> c, const BezierOptions
   return n;
 }
 
-bool end_accelerations_feasible(std::span<const PoseConstraint> c, int n, const InterpolationOptions& options) {
+bool end_accelerations_feasible(std::span<const PoseConstraint> c, int n,
+                                const InterpolationOptions& options) {
   if (c.size() < 2 || n < counted_bezier_degree(c)) return false;
   const double rate = bezier_end_rate(n, c.front().t, c.back().t);
   const SecondEndRates second = bezier_second_end_rates(n, c.front().t, c.back().t);
@@ -97,14 +101,15 @@ bool end_accelerations_feasible(std::span<const PoseConstraint> c, int n, const 
       const EndRoot root = far ? options.end_root : options.start_root;
       const Twist& w = *k.twist;
       const EndSide side = far ? EndSide::end : EndSide::start;
-      const Pose<double> s1 = end_control_pose_of(side, k.pose, p, w.velocity, w.angular_velocity, rate, free, root);
+      const Pose<double> s1 =
+          end_control_pose_of(side, k.pose, p, w.velocity, w.angular_velocity, rate, free, root);
       if (!k.rate) continue;
       const TwistRate& a = *k.rate;
       const auto& free2 = far ? options.end_second_free : options.start_second_free;
       if (free2) continue;
-      const Pose<double> s2 = second_end_control_pose_of(side, k.pose, s1, p, w.velocity, w.angular_velocity,
-                                                         a.acceleration, a.angular_acceleration, rate, second,
-                                                         std::nullopt, root);
+      const Pose<double> s2 = second_end_control_pose_of(
+          side, k.pose, s1, p, w.velocity, w.angular_velocity, a.acceleration,
+          a.angular_acceleration, rate, second, std::nullopt, root);
       if (!s2.is_finite()) return false;
     }
   } catch (const std::domain_error&) {
@@ -150,7 +155,8 @@ BezierLayout bezier_layout(std::span<const PoseConstraint> c, int n,
   if (L.end_twist) is_known[static_cast<std::size_t>(n - 1)] = true;
   if (L.start_rate) is_known[2] = true;
   if (L.end_rate) is_known[static_cast<std::size_t>(n - 2)] = true;
-  for (int i = 0; i <= n; ++i) (is_known[static_cast<std::size_t>(i)] ? L.known : L.unknown).push_back(i);
+  for (int i = 0; i <= n; ++i)
+    (is_known[static_cast<std::size_t>(i)] ? L.known : L.unknown).push_back(i);
 
   // Interior rows: S(t_k) = P_k (eq. (5)); S'(t_k) = P_k W_k; S''(t_k) = P_k (W_k² + W_k')
   // (end_construction.hpp: with S = P_k and S' = P_k W_k, the dual-number parts of the derivatives
@@ -169,7 +175,8 @@ BezierLayout bezier_layout(std::span<const PoseConstraint> c, int n,
             n * (bernstein_value(n - 1, i - 1, u) - bernstein_value(n - 1, i, u)) / length;
       rows.push_back(row);
       const Twist& w = *c[k].twist;
-      const Pose<double> twist = world_twist(c[k].pose, reference_point, w.velocity, w.angular_velocity);
+      const Pose<double> twist =
+          world_twist(c[k].pose, reference_point, w.velocity, w.angular_velocity);
       L.rhs.push_back(c[k].pose * twist);
       if (c[k].rate) {
         const double scale = (n / length) * ((n - 1) / length);
@@ -179,8 +186,8 @@ BezierLayout bezier_layout(std::span<const PoseConstraint> c, int n,
                        bernstein_value(n - 2, i, u));
         rows.push_back(row);
         const Pose<double> twist_rate =
-            world_twist_rate(c[k].pose, reference_point, w.velocity, w.angular_velocity, c[k].rate->acceleration,
-                             c[k].rate->angular_acceleration);
+            world_twist_rate(c[k].pose, reference_point, w.velocity, w.angular_velocity,
+                             c[k].rate->acceleration, c[k].rate->angular_acceleration);
         L.rhs.push_back(c[k].pose * (twist * twist + twist_rate));
       }
     }
@@ -190,7 +197,8 @@ BezierLayout bezier_layout(std::span<const PoseConstraint> c, int n,
   const Eigen::Index nk = static_cast<Eigen::Index>(L.known.size());
   Eigen::MatrixXd au(r, nu), ak(r, nk);
   for (Eigen::Index a = 0; a < r; ++a) {
-    for (Eigen::Index j = 0; j < nu; ++j) au(a, j) = rows[a][static_cast<std::size_t>(L.unknown[j])];
+    for (Eigen::Index j = 0; j < nu; ++j)
+      au(a, j) = rows[a][static_cast<std::size_t>(L.unknown[j])];
     for (Eigen::Index j = 0; j < nk; ++j) ak(a, j) = rows[a][static_cast<std::size_t>(L.known[j])];
   }
   if (nu == 0) {
@@ -224,7 +232,8 @@ std::vector<Pose<double>> assemble_control_poses(const BezierLayout& L,
                                                  std::span<const Pose<double>> known,
                                                  std::span<const Pose<double>> z) {
   std::vector<Pose<double>> all(static_cast<std::size_t>(L.degree + 1), Pose<double>::zero());
-  for (std::size_t j = 0; j < L.known.size(); ++j) all[static_cast<std::size_t>(L.known[j])] = known[j];
+  for (std::size_t j = 0; j < L.known.size(); ++j)
+    all[static_cast<std::size_t>(L.known[j])] = known[j];
   for (std::size_t a = 0; a < L.unknown.size(); ++a) {
     Pose<double> s = Pose<double>::zero();
     const Eigen::Index ia = static_cast<Eigen::Index>(a);
@@ -282,25 +291,28 @@ BezierMotion<double> interpolate_bezier(std::span<const PoseConstraint> input,
   const BezierLayout L = bezier_layout(c, n, options.reference_point);
   const double rate = bezier_end_rate(n, L.t0, L.t1);
   const Vector3<double>& p = options.reference_point;
-  auto end_pose = [&](const PoseConstraint& k, bool far, const std::optional<EndFreeParts<double>>& free,
-                      EndRoot root, std::size_t index) {
+  auto end_pose = [&](const PoseConstraint& k, bool far,
+                      const std::optional<EndFreeParts<double>>& free, EndRoot root,
+                      std::size_t index) {
     const Twist& w = *k.twist;
     try {
-      return end_control_pose_of(far ? EndSide::end : EndSide::start, k.pose, p, w.velocity, w.angular_velocity, rate,
-                                 free, root);
+      return end_control_pose_of(far ? EndSide::end : EndSide::start, k.pose, p, w.velocity,
+                                 w.angular_velocity, rate, free, root);
     } catch (const InfeasibleEndError& e) {
       const int need = e.smallest_bezier_degree(L.t0, L.t1);
       const std::string remedy =
-          need <= kMaxDegree ? "use degree " + std::to_string(need) + " or higher, or the non-unit solution family"
-                             : "no degree up to " + std::to_string(kMaxDegree) +
-                                   " meets it: shorten the parameter domain, lower |Omega|, or use the "
-                                   "non-unit solution family";
-      throw ConstraintError(K::infeasible,
-                            std::string(far ? "end" : "start") + " angular velocity |Omega| = " +
-                                detail::short_number(e.omega_norm()) + " needs |Omega| < 2n/(t1 - t0) = " +
-                                detail::short_number(2 * rate) + " (Theorem 5.1, sin beta0 = |Omega|/2n < 1)" +
-                                ": " + remedy,
-                            index, std::max(need, minimal));
+          need <= kMaxDegree
+              ? "use degree " + std::to_string(need) + " or higher, or the non-unit solution family"
+              : "no degree up to " + std::to_string(kMaxDegree) +
+                    " meets it: shorten the parameter domain, lower |Omega|, or use the "
+                    "non-unit solution family";
+      throw ConstraintError(
+          K::infeasible,
+          std::string(far ? "end" : "start") +
+              " angular velocity |Omega| = " + detail::short_number(e.omega_norm()) +
+              " needs |Omega| < 2n/(t1 - t0) = " + detail::short_number(2 * rate) +
+              " (Theorem 5.1, sin beta0 = |Omega|/2n < 1)" + ": " + remedy,
+          index, std::max(need, minimal));
     }
   };
   // The end control poses outwards in: S0, S1 (Theorem 5.1), S2 (end_construction.hpp, past
@@ -308,9 +320,11 @@ BezierMotion<double> interpolate_bezier(std::span<const PoseConstraint> input,
   std::vector<Pose<double>> poses(static_cast<std::size_t>(n + 1), Pose<double>::zero());
   poses[0] = c.front().pose;
   poses[static_cast<std::size_t>(n)] = c.back().pose;
-  if (L.start_twist) poses[1] = end_pose(c.front(), false, options.start_free, options.start_root, 0);
+  if (L.start_twist)
+    poses[1] = end_pose(c.front(), false, options.start_free, options.start_root, 0);
   if (L.end_twist)
-    poses[static_cast<std::size_t>(n - 1)] = end_pose(c.back(), true, options.end_free, options.end_root, c.size() - 1);
+    poses[static_cast<std::size_t>(n - 1)] =
+        end_pose(c.back(), true, options.end_free, options.end_root, c.size() - 1);
   const SecondEndRates second = bezier_second_end_rates(n, L.t0, L.t1);
   auto second_pose = [&](bool far) {
     const PoseConstraint& k = far ? c.back() : c.front();
@@ -321,29 +335,31 @@ BezierMotion<double> interpolate_bezier(std::span<const PoseConstraint> input,
     const auto& free = far ? options.end_second_free : options.start_second_free;
     const EndRoot root = far ? options.end_root : options.start_root;
     try {
-      const Pose<double> s2 =
-          second_end_control_pose_of(far ? EndSide::end : EndSide::start, s0, s1, p, w.velocity, w.angular_velocity,
-                                     a.acceleration, a.angular_acceleration, rate, second, free, root);
+      const Pose<double> s2 = second_end_control_pose_of(
+          far ? EndSide::end : EndSide::start, s0, s1, p, w.velocity, w.angular_velocity,
+          a.acceleration, a.angular_acceleration, rate, second, free, root);
       if (!s2.is_finite())
-        throw ConstraintError(K::infeasible,
-                              std::string(far ? "end" : "start") +
-                                  " acceleration: the control pose it needs overflows (the accelerations are "
-                                  "too large for the numbers)",
-                              far ? c.size() - 1 : 0, minimal, true);
+        throw ConstraintError(
+            K::infeasible,
+            std::string(far ? "end" : "start") +
+                " acceleration: the control pose it needs overflows (the accelerations are "
+                "too large for the numbers)",
+            far ? c.size() - 1 : 0, minimal, true);
       return s2;
     } catch (const InfeasibleSecondEndError& e) {
       int need = 0;
       for (int d = n + 1; d <= kMaxDegree && need == 0; ++d)
         if (end_accelerations_feasible(c, d, options)) need = d;
-      const std::string remedy =
-          need > 0 ? "use degree " + std::to_string(need) + " or higher"
-                   : "no degree up to " + std::to_string(kMaxDegree) +
-                         " meets it: lower the acceleration or angular acceleration, or lengthen the parameter domain";
+      const std::string remedy = need > 0 ? "use degree " + std::to_string(need) + " or higher"
+                                          : "no degree up to " + std::to_string(kMaxDegree) +
+                                                " meets it: lower the acceleration or angular "
+                                                "acceleration, or lengthen the parameter domain";
       throw ConstraintError(K::infeasible,
-                            std::string(far ? "end" : "start") + " acceleration and angular acceleration need " +
+                            std::string(far ? "end" : "start") +
+                                " acceleration and angular acceleration need " +
                                 "|B_r| < 1 (the rotational part of S0^-1 S2) but it is " +
-                                detail::short_number(e.rotation_norm()) + " at degree " + std::to_string(n) + ": " +
-                                remedy,
+                                detail::short_number(e.rotation_norm()) + " at degree " +
+                                std::to_string(n) + ": " + remedy,
                             far ? c.size() - 1 : 0, std::max(need, minimal), true);
     }
   };

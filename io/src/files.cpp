@@ -46,7 +46,8 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes) {
   // A regular file says its size: refuse a large one before reading it.
   if (fs::is_regular_file(path, ec)) {
     const std::uintmax_t size = fs::file_size(path, ec);
-    if (!ec && size > max_bytes) throw too_large("'" + path + "'", std::to_string(size) + " bytes", max_bytes);
+    if (!ec && size > max_bytes)
+      throw too_large("'" + path + "'", std::to_string(size) + " bytes", max_bytes);
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("cannot open '" + path + "'");
@@ -124,7 +125,8 @@ namespace {
 std::string random_suffix() {
   std::random_device rd;
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%08x%08x", static_cast<unsigned>(rd()), static_cast<unsigned>(rd()));
+  std::snprintf(buf, sizeof buf, "%08x%08x", static_cast<unsigned>(rd()),
+                static_cast<unsigned>(rd()));
   return buf;
 }
 }  // namespace
@@ -182,8 +184,9 @@ void StagedDirectory::commit(const std::vector<std::string>& relatives) {
     if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
     fs::rename(staged_path(rel), target, ec);
     if (ec) {
-      const std::string message = "cannot move " + target.filename().string() + " into '" +
-                                  (target.has_parent_path() ? target.parent_path().string() : dir_) + "'";
+      const std::string message =
+          "cannot move " + target.filename().string() + " into '" +
+          (target.has_parent_path() ? target.parent_path().string() : dir_) + "'";
       abandon();
       throw IoError(message);
     }

@@ -45,7 +45,8 @@ class StrictnessCheck : public nlohmann::json_sax<Json> {
     // nlohmann keeps the last of duplicate keys silently; a reader would then see another
     // document than its author does.
     if (!object.keys.insert(k).second)
-      throw InputError(pointer(), "duplicate key \"" + k + "\" (each key may appear once in an object)");
+      throw InputError(pointer(),
+                       "duplicate key \"" + k + "\" (each key may appear once in an object)");
     return true;
   }
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
@@ -63,7 +64,8 @@ class StrictnessCheck : public nlohmann::json_sax<Json> {
   };
   std::string pointer() const {
     std::string p;
-    for (const Frame& f : stack_) p += "/" + (f.array ? std::to_string(f.index) : escape_pointer(f.key));
+    for (const Frame& f : stack_)
+      p += "/" + (f.array ? std::to_string(f.index) : escape_pointer(f.key));
     return p;
   }
   bool value() {
@@ -72,7 +74,8 @@ class StrictnessCheck : public nlohmann::json_sax<Json> {
   }
   bool open(bool array) {
     if (static_cast<int>(stack_.size()) >= kMaxJsonDepth)
-      throw InputError(pointer(), "JSON nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
+      throw InputError(pointer(),
+                       "JSON nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
     stack_.push_back({array, 0, "", {}});
     return true;
   }
@@ -89,7 +92,8 @@ class StrictnessCheck : public nlohmann::json_sax<Json> {
 
 Json parse_json(const std::string& text, std::string_view syntax_prefix) {
   if (text.size() > limits::kMaxInputBytes)
-    throw InputError("", "the input is " + std::to_string(text.size()) + " bytes, more than the limit of " +
+    throw InputError("", "the input is " + std::to_string(text.size()) +
+                             " bytes, more than the limit of " +
                              std::to_string(limits::kMaxInputBytes >> 20) + " MiB for one input");
   StrictnessCheck check(syntax_prefix);
   (void)Json::sax_parse(text, &check);
@@ -110,16 +114,20 @@ double read_number(const Json& j, const std::string& pointer) {
 
 Vector3<double> read_vector3(const Json& j, const std::string& pointer) {
   if (!j.is_array() || j.size() != 3) throw InputError(pointer, "expected an array of 3 numbers");
-  return {read_number(j[0], pointer + "/0"), read_number(j[1], pointer + "/1"), read_number(j[2], pointer + "/2")};
+  return {read_number(j[0], pointer + "/0"), read_number(j[1], pointer + "/1"),
+          read_number(j[2], pointer + "/2")};
 }
 
 std::vector<double> read_numbers(const Json& j, const std::string& pointer, std::size_t expected) {
-  if (!j.is_array()) throw InputError(pointer, "expected an array of " + std::to_string(expected) + " numbers");
+  if (!j.is_array())
+    throw InputError(pointer, "expected an array of " + std::to_string(expected) + " numbers");
   if (expected != 0 && j.size() != expected)
-    throw InputError(pointer, "expected " + std::to_string(expected) + " numbers, got " + std::to_string(j.size()));
+    throw InputError(pointer, "expected " + std::to_string(expected) + " numbers, got " +
+                                  std::to_string(j.size()));
   std::vector<double> out;
   out.reserve(j.size());
-  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(read_number(j[i], pointer + "/" + std::to_string(i)));
+  for (std::size_t i = 0; i < j.size(); ++i)
+    out.push_back(read_number(j[i], pointer + "/" + std::to_string(i)));
   return out;
 }
 
@@ -129,7 +137,8 @@ const Json& require_field(const Json& obj, const char* key, const std::string& p
 }
 
 void reject_unknown_fields(const Json& obj, const std::string& pointer,
-                           std::initializer_list<std::string_view> allowed, const std::string& detail) {
+                           std::initializer_list<std::string_view> allowed,
+                           const std::string& detail) {
   for (const auto& [key, value] : obj.items()) {
     (void)value;
     bool known = false;

@@ -9,11 +9,13 @@ namespace g4motion::io {
 
 MotionFile parse_motion_file(const Json& j) {
   if (!j.is_object()) throw InputError("", "a motion file must be a JSON object");
-  reject_unknown_fields(j, "", {"motion", "degree", "control_poses", "knots", "domain", "reference_point",
-                                "comment", "metadata"},
+  reject_unknown_fields(j, "",
+                        {"motion", "degree", "control_poses", "knots", "domain", "reference_point",
+                         "comment", "metadata"},
                         "");
   MotionFile m;
-  if (!j.contains("motion")) throw InputError("/motion", "missing (\"bezier\", \"bspline\" or \"slerp\")");
+  if (!j.contains("motion"))
+    throw InputError("/motion", "missing (\"bezier\", \"bspline\" or \"slerp\")");
   if (!j["motion"].is_string() ||
       (j["motion"] != "bezier" && j["motion"] != "bspline" && j["motion"] != "slerp"))
     throw InputError("/motion", "must be \"bezier\", \"bspline\" or \"slerp\"");
@@ -32,7 +34,8 @@ MotionFile parse_motion_file(const Json& j) {
   if (!jp.is_array()) throw InputError("/control_poses", "expected an array of poses");
   const std::size_t n_poses = jp.size();
   if (n_poses > limits::kMaxPoses)
-    throw InputError("/control_poses", std::to_string(n_poses) + " control poses, more than the limit of " +
+    throw InputError("/control_poses", std::to_string(n_poses) +
+                                           " control poses, more than the limit of " +
                                            std::to_string(limits::kMaxPoses));
   if (m.kind != "bspline" && n_poses != static_cast<std::size_t>(m.degree) + 1)
     throw InputError("/control_poses", "a degree-" + std::to_string(m.degree) + " " + m.kind +
@@ -40,14 +43,16 @@ MotionFile parse_motion_file(const Json& j) {
                                                 " control poses, got " + std::to_string(n_poses));
   if (m.kind == "bspline" && n_poses < static_cast<std::size_t>(m.degree) + 1)
     throw InputError("/control_poses", "a degree-" + std::to_string(m.degree) +
-                                                " B-spline needs at least " + std::to_string(m.degree + 1) +
-                                                " control poses, got " + std::to_string(n_poses));
+                                           " B-spline needs at least " +
+                                           std::to_string(m.degree + 1) + " control poses, got " +
+                                           std::to_string(n_poses));
   for (std::size_t i = 0; i < n_poses; ++i) {
     const std::string ptr = "/control_poses/" + std::to_string(i);
     const std::vector<double> c = read_numbers(jp[i], ptr, 8);
     Pose<double> p(c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]);
     if (m.kind == "slerp" && !(p.norm().scalar > 0.0))
-      throw InputError(ptr, "a slerp control pose needs a non-zero rotational part (weight S̄S > 0)");
+      throw InputError(ptr,
+                       "a slerp control pose needs a non-zero rotational part (weight S̄S > 0)");
     m.control_poses.push_back(p);
   }
 
@@ -65,7 +70,8 @@ MotionFile parse_motion_file(const Json& j) {
         throw InputError("/knots/" + std::to_string(i), "knots must be non-decreasing");
     m.t0 = m.knots[static_cast<std::size_t>(m.degree)];
     m.t1 = m.knots[n_poses];
-    if (!(m.t1 > m.t0)) throw InputError("/knots", "the domain [knots[degree], knots[poses]] is empty");
+    if (!(m.t1 > m.t0))
+      throw InputError("/knots", "the domain [knots[degree], knots[poses]] is empty");
   } else if (j.contains("knots")) {
     throw InputError("/knots", "only a bspline motion has knots");
   }
@@ -90,7 +96,9 @@ MotionFile parse_motion_file_text(const std::string& text) {
   return parse_motion_file(parse_json(text, "not valid JSON"));
 }
 
-MotionFile read_motion_file(const std::string& path) { return parse_motion_file_text(read_text_file(path)); }
+MotionFile read_motion_file(const std::string& path) {
+  return parse_motion_file_text(read_text_file(path));
+}
 
 Json to_json(const MotionFile& m) {
   Json j;

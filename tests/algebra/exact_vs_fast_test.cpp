@@ -78,7 +78,8 @@ template <class T, int N>
   return ::testing::AssertionSuccess();
 }
 
-// P = W e0 + X e1 + Y e2 + Z e3 from (X, Y, Z, W), and the ε⁰ reduction back (errata.md).
+// P = W e0 + X e1 + Y e2 + Z e3 from (X, Y, Z, W), and the ε⁰ reduction back
+// (papers/mullineux2018/conventions.md).
 template <class T>
 Multivector<T> to_point(const g4motion::Vector4<T>& p) {
   return g4motion::point<T>(Laurent<T>(T(p[3])), Laurent<T>(T(p[0])), Laurent<T>(T(p[1])),
@@ -164,8 +165,9 @@ TYPED_TEST(ExactVsFast, PointActionAndSymmetricSandwich) {
     EXPECT_TRUE(same(reduce_point(Q), sandwich(s, p, v)));
     // Cartesian point of S̄PS for w(P) = 1.
     const g4motion::Vector3<T> x(g.rational(), g.rational(), g.rational());
-    const auto img = g4motion::act(ms, g4motion::point<T>(Laurent<T>(T(1)), Laurent<T>(T(x[0])),
-                                                          Laurent<T>(T(x[1])), Laurent<T>(T(x[2]))));
+    const auto img =
+        g4motion::act(ms, g4motion::point<T>(Laurent<T>(T(1)), Laurent<T>(T(x[0])),
+                                             Laurent<T>(T(x[1])), Laurent<T>(T(x[2]))));
     const auto c = g4motion::cartesian(img);
     EXPECT_TRUE(same(g4motion::Vector3<T>(c[0], c[1], c[2]), s.transform_point(x)));
   }

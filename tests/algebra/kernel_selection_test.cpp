@@ -25,7 +25,8 @@ using P = Pose<double>;
 InstructionSet processor_instruction_set() {
 #if defined(__x86_64__) && defined(__GNUC__)
   if (__builtin_cpu_supports("avx512f")) return InstructionSet::avx512;
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return InstructionSet::avx2_fma;
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+    return InstructionSet::avx2_fma;
 #endif
   return InstructionSet::generic;
 }
@@ -35,11 +36,15 @@ InstructionSet processor_instruction_set() {
 InstructionSet environment_cap() {
   const char* value = std::getenv("G4MOTION_ISA");
   const std::string_view v = value ? value : "";
-  return v == "generic" ? InstructionSet::generic : v == "avx2" ? InstructionSet::avx2_fma : InstructionSet::avx512;
+  return v == "generic" ? InstructionSet::generic
+         : v == "avx2"  ? InstructionSet::avx2_fma
+                        : InstructionSet::avx512;
 }
 
 /// What the selection must be in a build that compiled every kernel.
-InstructionSet expected_instruction_set() { return std::min(processor_instruction_set(), environment_cap()); }
+InstructionSet expected_instruction_set() {
+  return std::min(processor_instruction_set(), environment_cap());
+}
 
 // The compilers the project supports on x86-64 (GCC 12+, clang 14+) compile every vector kernel,
 // and say so.
@@ -68,10 +73,12 @@ TEST(KernelSelection, TheWidestKernelTheProcessorAndTheCapAllowIsSelected) {
       << "selected " << instruction_set_name(best_instruction_set()) << ", processor has "
       << instruction_set_name(processor_instruction_set()) << ", G4MOTION_ISA cap "
       << instruction_set_name(environment_cap()) << ", built by " << kernel_compiler();
-  for (const InstructionSet isa : {InstructionSet::generic, InstructionSet::avx2_fma, InstructionSet::avx512}) {
+  for (const InstructionSet isa :
+       {InstructionSet::generic, InstructionSet::avx2_fma, InstructionSet::avx512}) {
     EXPECT_EQ(instruction_set_supported(isa), isa <= expected) << instruction_set_name(isa);
   }
-  if (processor_instruction_set() != InstructionSet::generic && environment_cap() != InstructionSet::generic) {
+  if (processor_instruction_set() != InstructionSet::generic &&
+      environment_cap() != InstructionSet::generic) {
     EXPECT_NE(best_instruction_set(), InstructionSet::generic) << "built by " << kernel_compiler();
   }
 }

@@ -65,7 +65,8 @@ struct Rng {
     static const std::array<std::array<int, 4>, 5> axes = {
         {{1, 2, 2, 3}, {2, 3, 6, 7}, {1, 4, 8, 9}, {2, 6, 9, 11}, {4, 4, 7, 9}}};
     const auto [p, h] = cs[static_cast<std::size_t>(uniform(0, 3))];
-    const int q = [p = p, h = h] {  // the other leg: h² − p² (bindings copied: clang 14 cannot capture them)
+    // The other leg: h² − p² (the bindings are copied: clang 14 cannot capture them).
+    const int q = [p = p, h = h] {
       int k = 1;
       while (k * k != h * h - p * p) ++k;
       return k;
@@ -108,7 +109,7 @@ TEST(Lemmas, PseudoscalarRotorAndTranslatorNorms) {
     EXPECT_EQ(r.R.reverse() * r.R, M::scalar(L(Q(1))));  // R̄R = 1 exactly
     const Vec u = rng.vec();
     const M T = translator_u(u);
-    // T̄T = 1 + ε|u|² exactly (so T̄T = 1 only to leading order; errata.md).
+    // T̄T = 1 + ε|u|² exactly (so T̄T = 1 only to leading order; conventions.md).
     EXPECT_EQ(T.reverse() * T, M::scalar(L(Q(1)) + kEps * dot(u, u)));
   }
 }

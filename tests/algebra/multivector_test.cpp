@@ -93,7 +93,8 @@ BladeProduct multiply_index_lists(std::vector<int> v) {
         changed = true;
       } else if (v[i] == v[i + 1]) {
         if (v[i] == 0) r.eps_power -= 1;
-        v.erase(v.begin() + static_cast<std::ptrdiff_t>(i), v.begin() + static_cast<std::ptrdiff_t>(i) + 2);
+        v.erase(v.begin() + static_cast<std::ptrdiff_t>(i),
+                v.begin() + static_cast<std::ptrdiff_t>(i) + 2);
         changed = true;
         break;
       }
@@ -134,7 +135,8 @@ TEST(Multivector, BladeNamesAreCanonical) {
   const std::vector<std::string> names = {"1",   "e0",   "e1",   "e01",  "e2",   "e02",
                                           "e12", "e012", "e3",   "e03",  "e13",  "e013",
                                           "e23", "e023", "e123", "e0123"};
-  for (int m = 0; m < 16; ++m) EXPECT_EQ(g4motion::blade_name(m), names[static_cast<std::size_t>(m)]);
+  for (int m = 0; m < 16; ++m)
+    EXPECT_EQ(g4motion::blade_name(m), names[static_cast<std::size_t>(m)]);
   EXPECT_THROW((void)g4motion::blade_name(16), std::out_of_range);
 }
 
@@ -192,7 +194,8 @@ TYPED_TEST(MultivectorTest, ReverseIsAnAntiAutomorphismAndTheProductIsAssociativ
 
 // Rodrigues: rotation of x through γ about unit a, from cos γ and sin γ.
 template <class T>
-std::array<T, 3> rotate(const std::array<T, 3>& a, const T& cg, const T& sg, const std::array<T, 3>& x) {
+std::array<T, 3> rotate(const std::array<T, 3>& a, const T& cg, const T& sg,
+                        const std::array<T, 3>& x) {
   const T ax = a[0] * x[0] + a[1] * x[1] + a[2] * x[2];
   const std::array<T, 3> cr = {a[1] * x[2] - a[2] * x[1], a[2] * x[0] - a[0] * x[2],
                                a[0] * x[1] - a[1] * x[0]};
@@ -201,7 +204,7 @@ std::array<T, 3> rotate(const std::array<T, 3>& a, const T& cg, const T& sg, con
   return r;
 }
 
-// S = c + s b + ε e0 (c u − s a×u) + ε s (a·u) ω with u = r/2 (errata.md).
+// S = c + s b + ε e0 (c u − s a×u) + ε s (a·u) ω with u = r/2 (conventions.md).
 template <class T>
 Multivector<T> closed_form_pose(const T& c, const T& s, const std::array<T, 3>& a,
                                 const std::array<T, 3>& r) {
@@ -231,7 +234,7 @@ TYPED_TEST(MultivectorTest, RotorTranslatorPoseAndAction) {
   const auto S = R * Tr;
   EXPECT_TRUE(near(S, closed_form_pose<T>(c, s, a, r)));
   EXPECT_TRUE(near(R.reverse() * R, Multivector<T>::scalar(L(T(1)))));
-  // S̄S = T̄T = 1 + ε|r|²/4 exactly (errata.md: T̄T = 1 + ε|u|² with u = r/2).
+  // S̄S = T̄T = 1 + ε|r|²/4 exactly (conventions.md: T̄T = 1 + ε|u|² with u = r/2).
   const T r2 = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) / T(4);
   EXPECT_TRUE(near(S.reverse() * S, Multivector<T>::scalar(L(T(1)) + L::monomial(r2, 1))));
   // act(S, e0 + x) = rotate x about a through γ, then translate by r (S = R T, R acts first).
@@ -287,7 +290,8 @@ TYPED_TEST(MultivectorTest, CartesianAndLimitRejectNegativePowers) {
   EXPECT_THROW((void)bad.limit(), std::domain_error);
   const M at_infinity = g4motion::point<T>(L::epsilon(), L(T(1)), L(T(0)), L(T(0)));
   EXPECT_THROW((void)g4motion::cartesian(at_infinity), std::domain_error);
-  const M p = g4motion::point<T>(L(T(2)) + L::epsilon(), L(T(4)), L(T(6)) - L::epsilon(), L::epsilon());
+  const M p =
+      g4motion::point<T>(L(T(2)) + L::epsilon(), L(T(4)), L(T(6)) - L::epsilon(), L::epsilon());
   const auto x = g4motion::cartesian(p);
   EXPECT_EQ(x[0], T(2));
   EXPECT_EQ(x[1], T(3));
@@ -388,10 +392,12 @@ void expect_identical(const Multivector<double>& x, const Multivector<double>& y
 
 // The product by every all-monomial kernel this processor supports (the scalar one always, the
 // AVX2 and AVX-512 ones where available), each checked against the reference accumulation.
-void expect_every_kernel_matches_reference(const Multivector<double>& a, const Multivector<double>& b) {
+void expect_every_kernel_matches_reference(const Multivector<double>& a,
+                                           const Multivector<double>& b) {
   using g4motion::InstructionSet;
   const Multivector<double> expected = reference_product(a, b);
-  for (const InstructionSet kernel : {InstructionSet::generic, InstructionSet::avx2_fma, InstructionSet::avx512}) {
+  for (const InstructionSet kernel :
+       {InstructionSet::generic, InstructionSet::avx2_fma, InstructionSet::avx512}) {
     if (!g4motion::instruction_set_supported(kernel)) continue;
     SCOPED_TRACE(kernel == InstructionSet::generic     ? "scalar kernel"
                  : kernel == InstructionSet::avx2_fma ? "AVX2 kernel"
@@ -418,15 +424,17 @@ TEST(MultivectorFastProduct, PoseProductsEqualTheGenericAccumulation) {
   auto random_pose = [&] {
     g4motion::Vector3<double> r(u(rng), u(rng), u(rng)), axis(u(rng), u(rng), u(rng));
     axis.normalize();
-    return g4motion::to_multivector(g4motion::Pose<double>::from_position_axis_angle(r, axis, u(rng)));
+    return g4motion::to_multivector(
+        g4motion::Pose<double>::from_position_axis_angle(r, axis, u(rng)));
   };
   for (int k = 0; k < 200; ++k) {
     const Multivector<double> a = random_pose(), b = random_pose();
     expect_every_kernel_matches_reference(a, b);
     expect_every_kernel_matches_reference(a, a.reverse());  // cancellations
     // odd operands: a pose times a point (the 16-lane kernel)
-    const Multivector<double> p = g4motion::point<double>(Laurent<double>(1.0), Laurent<double>(u(rng)),
-                                                          Laurent<double>(u(rng)), Laurent<double>(u(rng)));
+    const Multivector<double> p =
+        g4motion::point<double>(Laurent<double>(1.0), Laurent<double>(u(rng)),
+                                Laurent<double>(u(rng)), Laurent<double>(u(rng)));
     expect_every_kernel_matches_reference(a.reverse(), p);
     expect_every_kernel_matches_reference(p, a);
   }
@@ -476,8 +484,8 @@ TEST(MultivectorFastProduct, SparseMonomialProductsEqualTheGenericAccumulation) 
   ASSERT_EQ(z[6].size(), 1u);
   expect_every_kernel_matches_reference(z, x);
   expect_every_kernel_matches_reference(x, z);
-  // A product whose scalar part has more terms than fit inline, ε⁻¹ + 1 + ε² (from e0², 1², (εe1)²):
-  // the vectorized kernel declines it.
+  // A product whose scalar part has more terms than fit inline, ε⁻¹ + 1 + ε² (from e0², 1²,
+  // (εe1)²): the vectorized kernel declines it.
   const Multivector<double> w = Multivector<double>::blade(0, Laurent<double>(1.0)) +
                                 Multivector<double>::blade(1, Laurent<double>(1.0)) +
                                 Multivector<double>::blade(2, Laurent<double>::monomial(1.0, 1));

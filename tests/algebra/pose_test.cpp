@@ -1,5 +1,6 @@
 // Tests of the fast 8-coefficient pose (algebra/pose.hpp) against independent computations:
-// Eigen's Isometry3d / Quaternion arithmetic, finite differences, and the closed forms of errata.md.
+// Eigen's Isometry3d / Quaternion arithmetic, finite differences, and the closed forms of
+// papers/mullineux2018/conventions.md.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -20,7 +21,9 @@ using P = Pose<double>;
 using V3 = Vector3<double>;
 
 // Shared random inputs (tests/support/random.hpp), with this file's scales.
-V3 random_vector(test::Rng& rng, double scale = 5.0) { return test::random_vector<double>(rng, scale); }
+V3 random_vector(test::Rng& rng, double scale = 5.0) {
+  return test::random_vector<double>(rng, scale);
+}
 using test::max_abs_diff;
 using test::random_axis;
 P random_pose(test::Rng& rng) { return test::random_pose<double>(rng, 5.0); }
@@ -28,7 +31,7 @@ P random_pose(test::Rng& rng) { return test::random_pose<double>(rng, 5.0); }
 P random_element(test::Rng& rng) { return test::random_even_element<double>(rng, 2.0); }
 
 TEST(Pose, RotationIsRightHandedAboutTheAxis) {
-  // errata.md: +90° about k takes i to j.
+  // conventions.md: +90° about k takes i to j.
   const V3 image = P::rotation(V3::UnitZ(), M_PI / 2).transform_point(V3::UnitX());
   EXPECT_NEAR((image - V3::UnitY()).norm(), 0.0, 1e-15);
 }
@@ -71,7 +74,8 @@ TEST(Pose, ProductComposesLeftFactorFirst) {
 // pairs of basis elements (which pins down every entry of the kernels' sign and permutation
 // tables), and to rounding on random general elements.
 TEST(Pose, EverySupportedProductKernelEqualsTheWrittenOutProduct) {
-  for (const InstructionSet kernel : {InstructionSet::generic, InstructionSet::avx2_fma, InstructionSet::avx512}) {
+  for (const InstructionSet kernel :
+       {InstructionSet::generic, InstructionSet::avx2_fma, InstructionSet::avx512}) {
     if (!instruction_set_supported(kernel)) continue;
     SCOPED_TRACE(instruction_set_name(kernel));
     for (int k = 0; k < 8; ++k) {

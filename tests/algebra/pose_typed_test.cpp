@@ -63,7 +63,8 @@ TYPED_TEST_SUITE(PoseProperties, Scalars);
 TYPED_TEST(PoseProperties, ProductIsAssociativeWithIdentity) {
   using P = typename TestFixture::P;
   for (int k = 0; k < TestFixture::kTrials; ++k) {
-    const P a = test::random_even_element<TypeParam>(this->rng), b = test::random_even_element<TypeParam>(this->rng),
+    const P a = test::random_even_element<TypeParam>(this->rng),
+            b = test::random_even_element<TypeParam>(this->rng),
             c = test::random_even_element<TypeParam>(this->rng);
     EXPECT_LT(test::max_abs_diff((a * b) * c, a * (b * c)), 10 * this->tol);
     EXPECT_EQ(a * P::identity(), a);
@@ -74,7 +75,8 @@ TYPED_TEST(PoseProperties, ProductIsAssociativeWithIdentity) {
 TYPED_TEST(PoseProperties, ReverseIsAnAntiAutomorphismAndInvertsUnitPoses) {
   using P = typename TestFixture::P;
   for (int k = 0; k < TestFixture::kTrials; ++k) {
-    const P a = test::random_even_element<TypeParam>(this->rng), b = test::random_even_element<TypeParam>(this->rng);
+    const P a = test::random_even_element<TypeParam>(this->rng),
+            b = test::random_even_element<TypeParam>(this->rng);
     EXPECT_LT(test::max_abs_diff((a * b).reverse(), b.reverse() * a.reverse()), this->tol);
     EXPECT_EQ(a.reverse().reverse(), a);
     const P s = this->unit_pose();
@@ -94,9 +96,11 @@ TYPED_TEST(PoseProperties, TransformOfPointsAgreesWithTheMatrixAndComposes) {
     const Vector4<TypeParam> m = a.to_matrix() * h;
     EXPECT_LT(this->diff(a.transform_point(x), V(m.template head<3>())), 10 * this->tol);
     // S_A S_B: S_A acts first.
-    EXPECT_LT(this->diff((a * b).transform_point(x), b.transform_point(a.transform_point(x))), 10 * this->tol);
+    EXPECT_LT(this->diff((a * b).transform_point(x), b.transform_point(a.transform_point(x))),
+              10 * this->tol);
     // A non-unit multiple moves points the same way.
-    EXPECT_LT(this->diff((a * TypeParam(2.5)).transform_point(x), a.transform_point(x)), 10 * this->tol);
+    EXPECT_LT(this->diff((a * TypeParam(2.5)).transform_point(x), a.transform_point(x)),
+              10 * this->tol);
   }
 }
 
@@ -111,7 +115,8 @@ TYPED_TEST(PoseProperties, ConversionsRoundTrip) {
     EXPECT_LT(test::max_abs_diff(back, s), 10 * this->tol);
     const QuaternionTranslation<TypeParam> qt = s.to_quaternion_translation();
     const P from_qt = P::from_quaternion_translation(qt.rotation, qt.translation);
-    const P same_sign = test::to_double(from_qt.scalar()) * test::to_double(s.scalar()) < 0 ? -from_qt : from_qt;
+    const P same_sign =
+        test::to_double(from_qt.scalar()) * test::to_double(s.scalar()) < 0 ? -from_qt : from_qt;
     EXPECT_LT(test::max_abs_diff(same_sign, s), 10 * this->tol);
     EXPECT_LT(test::max_abs_diff(P::from_dual_quaternion(s.to_dual_quaternion()), s), this->tol);
     EXPECT_LT(test::max_abs_diff(P::from_quats(s.real_quat(), s.dual_quat()), s), 0.0 + this->tol);

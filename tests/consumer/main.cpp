@@ -35,23 +35,27 @@ int run() {
   const V3 axis = V3(0.2, -0.3, 1.0).normalized();
   std::vector<Pose<double>> poses;
   for (double ti : t)
-    poses.push_back(Pose<double>::from_position_axis_angle(V3(std::cos(ti), std::sin(ti), 0.4 * ti), axis, 0.5 * ti));
+    poses.push_back(Pose<double>::from_position_axis_angle(V3(std::cos(ti), std::sin(ti), 0.4 * ti),
+                                                           axis, 0.5 * ti));
   const g4motion::fitting::Twist start{V3(0.0, 1.0, 0.4), V3(0.0, 0.1, 0.5)};
   const g4motion::fitting::Twist end{V3(-0.2, -1.0, 0.4), V3(0.1, 0.0, 0.5)};
 
-  const g4motion::BSplineMotion<double> m = g4motion::fitting::interpolate_bspline(t, poses, start, end);
+  const g4motion::BSplineMotion<double> m =
+      g4motion::fitting::interpolate_bspline(t, poses, start, end);
 
-  std::printf("instruction set: %s\n", g4motion::instruction_set_name(g4motion::best_instruction_set()));
+  std::printf("instruction set: %s\n",
+              g4motion::instruction_set_name(g4motion::best_instruction_set()));
   // What this compiler built into the consumer: the kernels are in g4motion's headers, so they are
   // compiled by the consumer's compiler (GCC 12+ and clang 14+ compile them all).
   std::printf("compiled kernels: up to %s (%s)\n",
               g4motion::instruction_set_name(g4motion::widest_compiled_instruction_set()),
               std::string(g4motion::kernel_compiler()).c_str());
-  std::printf("degree %d, %zu control poses, domain [%g, %g]\n", m.degree(), m.control_poses().size(),
-              m.t0(), m.t1());
+  std::printf("degree %d, %zu control poses, domain [%g, %g]\n", m.degree(),
+              m.control_poses().size(), m.t0(), m.t1());
 
   double worst_pose = 0;
-  for (std::size_t k = 0; k < t.size(); ++k) worst_pose = std::max(worst_pose, pose_error(m.evaluate(t[k]), poses[k]));
+  for (std::size_t k = 0; k < t.size(); ++k)
+    worst_pose = std::max(worst_pose, pose_error(m.evaluate(t[k]), poses[k]));
 
   double worst_velocity = 0;
   const V3 origin = V3::Zero();  // the reference point (BSplineOptions::reference_point default)
@@ -60,19 +64,22 @@ int run() {
   for (std::size_t i = 0; i < 2; ++i) {
     const Pose<double> s = m.evaluate(ends[i]);
     const Pose<double> ds = m.derivative(ends[i], 1);
-    worst_velocity = std::max(worst_velocity, (g4motion::point_velocity(s, ds, origin) - twists[i]->velocity).norm());
-    worst_velocity = std::max(worst_velocity,
-                              (g4motion::angular_velocity_world(s, ds) - twists[i]->angular_velocity).norm());
+    worst_velocity = std::max(
+        worst_velocity, (g4motion::point_velocity(s, ds, origin) - twists[i]->velocity).norm());
+    worst_velocity =
+        std::max(worst_velocity,
+                 (g4motion::angular_velocity_world(s, ds) - twists[i]->angular_velocity).norm());
   }
 
   for (double u : {0.0, 0.5, 1.5, 2.6, 3.0}) {
     const Pose<double> s = m.evaluate(u);
     const V3 w = g4motion::angular_velocity_world(s, m.derivative(u, 1));
-    std::cout << "t = " << u << ": S = " << s << "; omega = (" << w.x() << ", " << w.y() << ", " << w.z() << ")\n";
+    std::cout << "t = " << u << ": S = " << s << "; omega = (" << w.x() << ", " << w.y() << ", "
+              << w.z() << ")\n";
   }
 
-  std::printf("max pose error %.3g, max end velocity error %.3g (tolerance %g)\n", worst_pose, worst_velocity,
-              tolerance);
+  std::printf("max pose error %.3g, max end velocity error %.3g (tolerance %g)\n", worst_pose,
+              worst_velocity, tolerance);
   if (!(worst_pose <= tolerance) || !(worst_velocity <= tolerance)) {
     std::printf("consumer: FAILED\n");
     return 1;

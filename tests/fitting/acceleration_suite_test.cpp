@@ -92,7 +92,8 @@ EndScale end_scale(const PoseConstraint& k, const V3& p, double rate) {
   const double v = k.twist->velocity.norm(), w = k.twist->angular_velocity.norm();
   const double a = k.rate ? k.rate->acceleration.norm() : 0.0;
   const double al = k.rate ? k.rate->angular_acceleration.norm() : 0.0;
-  return {ell, v + rate * ell, w + rate, a + al * ell + rate * v + rate * rate * ell, al + rate * w + rate * rate};
+  return {ell, v + rate * ell, w + rate, a + al * ell + rate * v + rate * rate * ell,
+          al + rate * w + rate * rate};
 }
 
 // Relative errors of the exact kinematics of m at the constraint k (an end with twist and rate).
@@ -100,7 +101,8 @@ struct EndErrors {
   double position = 0, rotation = 0, velocity = 0, angular_velocity = 0, acceleration = 0,
          angular_acceleration = 0;
   double worst() const {
-    return std::max({position, rotation, velocity, angular_velocity, acceleration, angular_acceleration});
+    return std::max(
+        {position, rotation, velocity, angular_velocity, acceleration, angular_acceleration});
   }
   void take_max(const EndErrors& e) {
     position = std::max(position, e.position);
@@ -113,9 +115,9 @@ struct EndErrors {
 };
 
 std::ostream& operator<<(std::ostream& out, const EndErrors& e) {
-  return out << "position " << e.position << ", rotation " << e.rotation << ", velocity " << e.velocity
-             << ", angular velocity " << e.angular_velocity << ", acceleration " << e.acceleration
-             << ", angular acceleration " << e.angular_acceleration;
+  return out << "position " << e.position << ", rotation " << e.rotation << ", velocity "
+             << e.velocity << ", angular velocity " << e.angular_velocity << ", acceleration "
+             << e.acceleration << ", angular acceleration " << e.angular_acceleration;
 }
 
 EndErrors end_errors(const BezierMotion<double>& m, const PoseConstraint& k, const V3& p) {
@@ -126,10 +128,11 @@ EndErrors end_errors(const BezierMotion<double>& m, const PoseConstraint& k, con
   e.position = (kin.position - k.pose.transform_point(p)).norm() / s.length;
   e.rotation = rotation_distance(kin.pose, k.pose);
   e.velocity = (kin.velocity - k.twist->velocity).norm() / s.velocity;
-  e.angular_velocity = (kin.angular_velocity_world - k.twist->angular_velocity).norm() / s.angular_velocity;
+  e.angular_velocity =
+      (kin.angular_velocity_world - k.twist->angular_velocity).norm() / s.angular_velocity;
   e.acceleration = (kin.acceleration - k.rate->acceleration).norm() / s.acceleration;
-  e.angular_acceleration =
-      (kin.angular_acceleration_world - k.rate->angular_acceleration).norm() / s.angular_acceleration;
+  e.angular_acceleration = (kin.angular_acceleration_world - k.rate->angular_acceleration).norm() /
+                           s.angular_acceleration;
   return e;
 }
 
@@ -143,7 +146,8 @@ constexpr double kEndTolerance = 1e-12;
 struct SuiteSet {
   std::vector<PoseConstraint> constraints;
   BezierOptions options;
-  int degree = 0;  ///< the explicit degree, or the one |Ω| and α were drawn against (default degree)
+  /// The explicit degree, or the one |Ω| and α were drawn against (default degree).
+  int degree = 0;
   bool default_degree = false;
   int near_bound_ends = 0;  ///< ends with |Ω| in [0.9, 0.99)·2n/(t1 − t0)
 };
@@ -199,7 +203,8 @@ SuiteSet draw_set(std::uint64_t seed) {
     k.t = t0 + (0.25 + 0.5 * u(rng)) * length;
     k.pose = test::random_pose(rng);
     if (interior_twist)
-      k.twist = Twist{test::random_vector(rng, 3.0) / length, test::random_vector(rng, 1.0) / length};
+      k.twist =
+          Twist{test::random_vector(rng, 3.0) / length, test::random_vector(rng, 1.0) / length};
     set.constraints.push_back(k);
   }
   set.constraints.push_back(end(t1));
@@ -229,7 +234,8 @@ struct SuiteTally {
 };
 
 // Checks a solved motion; returns false (and reports the first failures) when a bound is broken.
-bool check_solved(const SuiteSet& set, const BezierMotion<double>& m, std::uint64_t seed, SuiteTally& tally) {
+bool check_solved(const SuiteSet& set, const BezierMotion<double>& m, std::uint64_t seed,
+                  SuiteTally& tally) {
   const V3& p = set.options.reference_point;
   bool ok = true;
   for (const PoseConstraint* k : {&set.constraints.front(), &set.constraints.back()}) {
@@ -239,7 +245,8 @@ bool check_solved(const SuiteSet& set, const BezierMotion<double>& m, std::uint6
     if (!(e.worst() < kEndTolerance)) {
       ok = false;
       if (++tally.failures <= 20)
-        ADD_FAILURE() << "seed " << seed << ", end at t = " << k->t << ", degree " << m.degree() << ": " << e;
+        ADD_FAILURE() << "seed " << seed << ", end at t = " << k->t << ", degree " << m.degree()
+                      << ": " << e;
     }
   }
   for (std::size_t i = 1; i + 1 < set.constraints.size(); ++i) {
@@ -248,7 +255,8 @@ bool check_solved(const SuiteSet& set, const BezierMotion<double>& m, std::uint6
     // The interior rows are solved by an SVD of at most 9 Bernstein rows; 1e-10 relative.
     if (!(e < 1e-10)) {
       ok = false;
-      if (++tally.failures <= 20) ADD_FAILURE() << "seed " << seed << ", interior pose: relative error " << e;
+      if (++tally.failures <= 20)
+        ADD_FAILURE() << "seed " << seed << ", interior pose: relative error " << e;
     }
   }
   return ok;
@@ -270,9 +278,11 @@ TEST(AccelerationSuite, TenThousandRandomSetsMeetEveryEndConstraintInTheExactKin
       const BezierMotion<double> m = interpolate_bezier(set.constraints, set.options);
       if (set.default_degree) {
         // The default is the smallest feasible degree: counted and feasible, the one below not.
-        EXPECT_EQ(m.degree(), minimal_bezier_degree(set.constraints, set.options)) << "seed " << seed;
+        EXPECT_EQ(m.degree(), minimal_bezier_degree(set.constraints, set.options))
+            << "seed " << seed;
         if (m.degree() > counted_bezier_degree(set.constraints)) {
-          EXPECT_FALSE(end_accelerations_feasible(set.constraints, m.degree() - 1, set.options)) << "seed " << seed;
+          EXPECT_FALSE(end_accelerations_feasible(set.constraints, m.degree() - 1, set.options))
+              << "seed " << seed;
         }
       } else {
         EXPECT_EQ(m.degree(), set.degree) << "seed " << seed;
@@ -285,7 +295,8 @@ TEST(AccelerationSuite, TenThousandRandomSetsMeetEveryEndConstraintInTheExactKin
       if (e.kind() != ConstraintError::Kind::infeasible || set.default_degree) {
         // The draws keep |Ω| below the Theorem 5.1 bound and the default degree searches a
         // feasible one: only |B_r| ≥ 1 at an explicit degree is a legitimate refusal.
-        if (++tally.failures <= 20) ADD_FAILURE() << "seed " << seed << ": unexpected error: " << e.what();
+        if (++tally.failures <= 20)
+          ADD_FAILURE() << "seed " << seed << ": unexpected error: " << e.what();
         continue;
       }
       ++tally.skipped;
@@ -293,13 +304,14 @@ TEST(AccelerationSuite, TenThousandRandomSetsMeetEveryEndConstraintInTheExactKin
       const int suggested = e.suggested_degree();
       if (!(suggested > set.degree && suggested <= kMaxDegree)) {
         if (++tally.failures <= 20)
-          ADD_FAILURE() << "seed " << seed << ": suggested degree " << suggested << " at degree " << set.degree
-                        << ": " << e.what();
+          ADD_FAILURE() << "seed " << seed << ": suggested degree " << suggested << " at degree "
+                        << set.degree << ": " << e.what();
         continue;
       }
       for (int d = set.degree + 1; d < suggested; ++d)
         EXPECT_FALSE(end_accelerations_feasible(set.constraints, d, set.options))
-            << "seed " << seed << ": degree " << d << " below the suggested " << suggested << " is feasible";
+            << "seed " << seed << ": degree " << d << " below the suggested " << suggested
+            << " is feasible";
       SuiteSet retry = set;
       retry.options.degree = suggested;
       try {
@@ -308,18 +320,21 @@ TEST(AccelerationSuite, TenThousandRandomSetsMeetEveryEndConstraintInTheExactKin
         if (check_solved(retry, m, seed, tally)) ++tally.solved_after_suggestion;
       } catch (const ConstraintError& again) {
         if (++tally.failures <= 20)
-          ADD_FAILURE() << "seed " << seed << ": the suggested degree " << suggested << " fails: " << again.what();
+          ADD_FAILURE() << "seed " << seed << ": the suggested degree " << suggested
+                        << " fails: " << again.what();
       }
     }
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "[ suite    ] " << tally.sets << " sets: " << tally.solved << " solved and checked ("
-            << tally.default_degree << " at the default degree, " << tally.with_interior << " with an interior pose, "
-            << tally.near_bound_ends_solved << " ends with |Omega| >= 0.9 of the bound), " << tally.skipped
+            << tally.default_degree << " at the default degree, " << tally.with_interior
+            << " with an interior pose, " << tally.near_bound_ends_solved
+            << " ends with |Omega| >= 0.9 of the bound), " << tally.skipped
             << " infeasible at the drawn degree (" << tally.solved_after_suggestion
             << " of them solved and checked at the suggested degree); " << seconds << " s\n"
-            << "[ suite    ] worst relative end errors: " << tally.worst << " (seed " << tally.worst_seed
-            << "); worst interior " << tally.worst_interior << "\n";
+            << "[ suite    ] worst relative end errors: " << tally.worst << " (seed "
+            << tally.worst_seed << "); worst interior " << tally.worst_interior << "\n";
   EXPECT_EQ(tally.failures, 0);
   EXPECT_EQ(tally.solved + tally.skipped, kSuiteSets);
   EXPECT_EQ(tally.solved_after_suggestion, tally.skipped);
@@ -378,7 +393,8 @@ TEST(AccelerationSuite, LimitsAlphaAccelerationAndOmegaToZeroAreContinuousAndLin
     const char* names[] = {"alpha", "a", "Omega", "all three"};
     bool feasible = true;
     for (const Scaling& which : cases) {
-      const Scaling limit{which.alpha > 0 ? 0.0 : 1.0, which.a > 0 ? 0.0 : 1.0, which.omega > 0 ? 0.0 : 1.0};
+      const Scaling limit{which.alpha > 0 ? 0.0 : 1.0, which.a > 0 ? 0.0 : 1.0,
+                          which.omega > 0 ? 0.0 : 1.0};
       try {
         (void)solve_scaled(set, {1, 1, 1});
         (void)solve_scaled(set, limit);
@@ -402,57 +418,67 @@ TEST(AccelerationSuite, LimitsAlphaAccelerationAndOmegaToZeroAreContinuousAndLin
       const std::vector<Pose<double>> at_limit = solve_scaled(set, scaled(0.0)).control_poses();
       const double c = max_coefficient(at_limit);
       const double floor = 1e4 * kEps * c;
-      const double d_small = polygon_distance(solve_scaled(set, scaled(1e-6)).control_poses(), at_limit);
+      const double d_small =
+          polygon_distance(solve_scaled(set, scaled(1e-6)).control_poses(), at_limit);
       const double slope = d_small / 1e-6;
       worst_constant = std::max(worst_constant, slope / (ell * input));
       EXPECT_LE(slope, 4 * ell * input) << "seed " << seed << ", " << names[ci];
       EXPECT_GT(slope, 0.0) << "seed " << seed << ", " << names[ci];
       for (double h = 1e-3; h > 0.5e-12; h /= 10) {
         const double d = polygon_distance(solve_scaled(set, scaled(h)).control_poses(), at_limit);
-        worst_linearity = std::max(worst_linearity, (std::abs(d - slope * h) - floor) / ((1e-4 + 20 * h) * slope * h));
+        worst_linearity = std::max(
+            worst_linearity, (std::abs(d - slope * h) - floor) / ((1e-4 + 20 * h) * slope * h));
         EXPECT_LE(std::abs(d - slope * h), (1e-4 + 20 * h) * slope * h + floor)
-            << "seed " << seed << ", " << names[ci] << ", h = " << h << ": d = " << d << ", D·h = " << slope * h;
+            << "seed " << seed << ", " << names[ci] << ", h = " << h << ": d = " << d
+            << ", D·h = " << slope * h;
       }
     }
   }
-  std::cout << "[ limits   ] " << used << " of 60 sets (the others infeasible at their degree); largest D/(l I) "
-            << worst_constant << ", largest (|d - D h| - F)/((1e-4 + 20 h) D h) " << worst_linearity << "\n";
+  std::cout << "[ limits   ] " << used
+            << " of 60 sets (the others infeasible at their degree); largest D/(l I) "
+            << worst_constant << ", largest (|d - D h| - F)/((1e-4 + 20 h) D h) " << worst_linearity
+            << "\n";
   EXPECT_GE(used, 50);
 }
 
 // ---- a C² join ----------------------------------------------------------------------------------
 //
-// A on [t0, t1] and B on [t1, t2] (lengths in [0.1, 10], ratio in [0.3, 3]) both take the constraint at t1 (pose, velocities, accelerations):
-// A as its end, B as its start. At t1 they then agree in pose (up to sign), velocity, angular
-// velocity, acceleration and angular acceleration to 1e-9 relative (end_scale at the larger of the
-// two rates). With the velocities only at t1 the accelerations there differ (by more than 1e-3
-// relative): the same comparison fails. As one PiecewiseMotion the jump of the acceleration across
-// t1, |a(t1 + δ) − a(t1 − δ)|, is O(δ) for the C² join (it drops tenfold from δ = 1e-4 L to
-// δ = 1e-5 L, L the shorter domain) and stays at the difference of the two accelerations without.
+// A on [t0, t1] and B on [t1, t2] (lengths in [0.1, 10], ratio in [0.3, 3]) both take the
+// constraint at t1 (pose, velocities, accelerations): A as its end, B as its start. At t1 they then
+// agree in pose (up to sign), velocity, angular velocity, acceleration and angular acceleration to
+// 1e-9 relative (end_scale at the larger of the two rates). With the velocities only at t1 the
+// accelerations there differ (by more than 1e-3 relative): the same comparison fails. As one
+// PiecewiseMotion the jump of the acceleration across t1, |a(t1 + δ) − a(t1 − δ)|, is O(δ) for the
+// C² join (it drops tenfold from δ = 1e-4 L to δ = 1e-5 L, L the shorter domain) and stays at the
+// difference of the two accelerations without.
 
 struct JoinErrors {
   double pose, velocity, acceleration;  // relative: pose and position; v and Ω; a and α
 };
 
-JoinErrors join_errors(const BezierMotion<double>& a, const BezierMotion<double>& b, const PoseConstraint& k,
-                       const V3& p) {
+JoinErrors join_errors(const BezierMotion<double>& a, const BezierMotion<double>& b,
+                       const PoseConstraint& k, const V3& p) {
   const double rate = std::max(a.degree() / (a.t1() - a.t0()), b.degree() / (b.t1() - b.t0()));
   const EndScale s = end_scale(k, p, rate);
   const Kinematics<double> ka = kinematics(a, k.t, p), kb = kinematics(b, k.t, p);
-  return {std::max(rotation_distance(ka.pose, kb.pose), (ka.position - kb.position).norm() / s.length),
-          std::max((ka.velocity - kb.velocity).norm() / s.velocity,
-                   (ka.angular_velocity_world - kb.angular_velocity_world).norm() / s.angular_velocity),
-          std::max((ka.acceleration - kb.acceleration).norm() / s.acceleration,
-                   (ka.angular_acceleration_world - kb.angular_acceleration_world).norm() / s.angular_acceleration)};
+  return {
+      std::max(rotation_distance(ka.pose, kb.pose), (ka.position - kb.position).norm() / s.length),
+      std::max((ka.velocity - kb.velocity).norm() / s.velocity,
+               (ka.angular_velocity_world - kb.angular_velocity_world).norm() / s.angular_velocity),
+      std::max((ka.acceleration - kb.acceleration).norm() / s.acceleration,
+               (ka.angular_acceleration_world - kb.angular_acceleration_world).norm() /
+                   s.angular_acceleration)};
 }
 
 // |a(t + δ) − a(t − δ)| / A and the same for α, of a piecewise motion (the larger).
-double acceleration_jump(const PiecewiseMotion<BezierMotion<double>>& pw, const PoseConstraint& k, const V3& p,
-                         double rate, double delta) {
+double acceleration_jump(const PiecewiseMotion<BezierMotion<double>>& pw, const PoseConstraint& k,
+                         const V3& p, double rate, double delta) {
   const EndScale s = end_scale(k, p, rate);
-  const Kinematics<double> left = kinematics(pw, k.t - delta, p), right = kinematics(pw, k.t + delta, p);
+  const Kinematics<double> left = kinematics(pw, k.t - delta, p),
+                           right = kinematics(pw, k.t + delta, p);
   return std::max((right.acceleration - left.acceleration).norm() / s.acceleration,
-                  (right.angular_acceleration_world - left.angular_acceleration_world).norm() / s.angular_acceleration);
+                  (right.angular_acceleration_world - left.angular_acceleration_world).norm() /
+                      s.angular_acceleration);
 }
 
 TEST(AccelerationSuite, TwoMotionsSharingTheJoinAccelerationsAreC2ThereAndNotWithoutThem) {
@@ -476,8 +502,9 @@ TEST(AccelerationSuite, TwoMotionsSharingTheJoinAccelerationsAreC2ThereAndNotWit
       k[static_cast<std::size_t>(i)].pose = test::random_pose(rng);
       k[static_cast<std::size_t>(i)].twist =
           Twist{test::random_vector(rng, 3.0) / longer, test::random_vector(rng, 2.0) / longer};
-      k[static_cast<std::size_t>(i)].rate = TwistRate{test::random_vector(rng, 5.0) / (longer * longer),
-                                                      test::random_vector(rng, 3.0) / (longer * longer)};
+      k[static_cast<std::size_t>(i)].rate =
+          TwistRate{test::random_vector(rng, 5.0) / (longer * longer),
+                    test::random_vector(rng, 3.0) / (longer * longer)};
     }
     const V3& p = o.reference_point;
     const std::vector<PoseConstraint> ca{k[0], k[1]}, cb{k[1], k[2]};
@@ -505,13 +532,15 @@ TEST(AccelerationSuite, TwoMotionsSharingTheJoinAccelerationsAreC2ThereAndNotWit
     EXPECT_EQ(c2.segment_index(t1), 1u);
     const double j4 = acceleration_jump(c2, k[1], p, rate, 1e-4 * shorter);
     const double j5 = acceleration_jump(c2, k[1], p, rate, 1e-5 * shorter);
-    EXPECT_LT(j5, 0.15 * j4 + 1e-9) << "seed " << seed << ": jump " << j4 << " at 1e-4 L, " << j5 << " at 1e-5 L";
+    EXPECT_LT(j5, 0.15 * j4 + 1e-9)
+        << "seed " << seed << ": jump " << j4 << " at 1e-4 L, " << j5 << " at 1e-5 L";
     const double rate1 = std::max(a1.degree() / (t1 - t0), b1.degree() / (t2 - t1));
     const double jump1 = acceleration_jump(c1, k[1], p, rate1, 1e-5 * shorter);
     EXPECT_GT(jump1, 0.5 * e1.acceleration) << "seed " << seed;
     EXPECT_GT(jump1, 1e-4) << "seed " << seed;
   }
-  std::cout << "[ join     ] worst C2 mismatch " << worst_c2 << "; smallest acceleration gap without the join "
+  std::cout << "[ join     ] worst C2 mismatch " << worst_c2
+            << "; smallest acceleration gap without the join "
             << "accelerations " << smallest_c1_gap << "\n";
 }
 
@@ -527,8 +556,9 @@ TEST(AccelerationSuite, TwoMotionsSharingTheJoinAccelerationsAreC2ThereAndNotWit
 
 template <class T>
 std::pair<Pose<T>, Pose<T>> second_pair(const Pose<T>& s0, const Vector3<T>& p, const Vector3<T>& v,
-                                        const Vector3<T>& omega, const Vector3<T>& a, const Vector3<T>& alpha,
-                                        const T& rate, const SecondEndRates& second, bool far) {
+                                        const Vector3<T>& omega, const Vector3<T>& a,
+                                        const Vector3<T>& alpha, const T& rate,
+                                        const SecondEndRates& second, bool far) {
   if (far) {
     const Pose<T> s1 = far_end_control_pose(s0, p, v, omega, rate);
     return {s1, far_second_end_control_pose(s0, s1, p, v, omega, a, alpha, rate, second)};
@@ -544,8 +574,10 @@ TEST(AccelerationSuite, JetDerivativesOfTheClosedFormAgreeWithCentralDifferences
   for (int trial = 0; trial < 80; ++trial) {
     const std::uint64_t seed = kSuiteSeed + 3'000'000 + static_cast<std::uint64_t>(trial);
     const SuiteSet set = draw_set(seed);
-    const double rate = bezier_end_rate(set.degree, set.constraints.front().t, set.constraints.back().t);
-    const SecondEndRates second = bezier_second_end_rates(set.degree, set.constraints.front().t, set.constraints.back().t);
+    const double rate =
+        bezier_end_rate(set.degree, set.constraints.front().t, set.constraints.back().t);
+    const SecondEndRates second =
+        bezier_second_end_rates(set.degree, set.constraints.front().t, set.constraints.back().t);
     const V3& p = set.options.reference_point;
     for (const bool far : {false, true}) {
       const PoseConstraint& k = far ? set.constraints.back() : set.constraints.front();
@@ -557,8 +589,8 @@ TEST(AccelerationSuite, JetDerivativesOfTheClosedFormAgreeWithCentralDifferences
         x[6 + i] = k.rate->angular_acceleration(i);
       }
       auto eval = [&](const double* y) {
-        return second_pair<double>(k.pose, p, v, V3(y[0], y[1], y[2]), V3(y[3], y[4], y[5]), V3(y[6], y[7], y[8]),
-                                   rate, second, far);
+        return second_pair<double>(k.pose, p, v, V3(y[0], y[1], y[2]), V3(y[3], y[4], y[5]),
+                                   V3(y[6], y[7], y[8]), rate, second, far);
       };
       std::pair<Pose<double>, Pose<double>> value;
       try {
@@ -573,7 +605,8 @@ TEST(AccelerationSuite, JetDerivativesOfTheClosedFormAgreeWithCentralDifferences
         ac(i) = J(x[3 + i], 3 + i);
         al(i) = J(x[6 + i], 6 + i);
       }
-      const auto jets = second_pair<J>(k.pose.cast<J>(), p.cast<J>(), v.cast<J>(), om, ac, al, J(rate), second, far);
+      const auto jets = second_pair<J>(k.pose.cast<J>(), p.cast<J>(), v.cast<J>(), om, ac, al,
+                                       J(rate), second, far);
       for (int i = 0; i < 8; ++i) {
         // The double product uses the SIMD kernels, the Jet one the generic: rounding only.
         EXPECT_NEAR(jets.first[i].a, value.first[i], 1e-13 * (1 + test::max_abs(value.first)));
@@ -601,32 +634,34 @@ TEST(AccelerationSuite, JetDerivativesOfTheClosedFormAgreeWithCentralDifferences
         for (int i = 0; i < 8; ++i)
           column = std::max({column, std::abs(jets.first[i].v[j]), std::abs(jets.second[i].v[j])});
         for (int i = 0; i < 8; ++i) {
-          const double d1 = (fp.first[i] - fm.first[i]) / (2 * h), d2 = (fp.second[i] - fm.second[i]) / (2 * h);
-          const double e = std::max(std::abs(d1 - jets.first[i].v[j]), std::abs(d2 - jets.second[i].v[j]));
+          const double d1 = (fp.first[i] - fm.first[i]) / (2 * h),
+                       d2 = (fp.second[i] - fm.second[i]) / (2 * h);
+          const double e =
+              std::max(std::abs(d1 - jets.first[i].v[j]), std::abs(d2 - jets.second[i].v[j]));
           worst = std::max(worst, e / column);
-          EXPECT_LE(e, 1e-6 * column) << "seed " << seed << (far ? ", far end" : ", start") << ", parameter " << j
-                                      << ", coefficient " << i;
+          EXPECT_LE(e, 1e-6 * column) << "seed " << seed << (far ? ", far end" : ", start")
+                                      << ", parameter " << j << ", coefficient " << i;
         }
       }
       if (all_feasible) ++checked;
     }
   }
-  std::cout << "[ jets     ] " << checked << " ends; worst |jet - central difference| / column " << worst << "\n";
+  std::cout << "[ jets     ] " << checked << " ends; worst |jet - central difference| / column "
+            << worst << "\n";
   EXPECT_GE(checked, 140);
 }
-
 
 // ---- the rotational part of S0⁻¹S2 in closed form -----------------------------------------------
 //
 // For a Bézier end (ahead = behind = m²(n−1)/n) the rotational part of K (end_construction.hpp)
 // only collects rotational terms: Y = S0⁻¹S1 contributes Ω/(2m) (conjugation by Tq keeps it),
-// behind·(Y − 1)/ahead the same, 2σ1W0/ahead with σ1 = m(cos β0 − 1) gives (cos β0 − 1)·Ω·n/((n−1)m),
-// W0² has none, W0'/ahead gives α·n/(2m²(n−1)). So
+// behind·(Y − 1)/ahead the same, 2σ1W0/ahead with σ1 = m(cos β0 − 1) gives
+// (cos β0 − 1)·Ω·n/((n−1)m), W0² has none, W0'/ahead gives α·n/(2m²(n−1)). So
 //   B_r = (Ω/m)·(1 − (1 − cos β0)·n/(n − 1)) + α·n/(2m²(n − 1)),
-// an independent prediction of which draws are infeasible (|B_r| ≥ 1), checked against the rotational
-// part (e23, −e13, e12) of S0⁻¹S2 and against InfeasibleSecondEndError::rotation_norm(). With α = 0,
-// |B_r| = 2 sin β0 (1 − (1 − cos β0) n/(n − 1)) < 2 sin β0 cos β0 ≤ 1: every |Ω| within the
-// Theorem 5.1 bound has a unit S2 (the suite's refusals all need α).
+// an independent prediction of which draws are infeasible (|B_r| ≥ 1), checked against the
+// rotational part (e23, −e13, e12) of S0⁻¹S2 and against InfeasibleSecondEndError::rotation_norm().
+// With α = 0, |B_r| = 2 sin β0 (1 − (1 − cos β0) n/(n − 1)) < 2 sin β0 cos β0 ≤ 1: every |Ω| within
+// the Theorem 5.1 bound has a unit S2 (the suite's refusals all need α).
 TEST(AccelerationSuite, RotationalPartOfS0InverseS2IsTheClosedForm) {
   int feasible = 0, infeasible = 0;
   for (int trial = 0; trial < 2000; ++trial) {
@@ -656,7 +691,8 @@ TEST(AccelerationSuite, RotationalPartOfS0InverseS2IsTheClosedForm) {
         ++feasible;
       } catch (const InfeasibleSecondEndError& e) {
         EXPECT_NE(alpha_factor, 0.0) << "seed " << seed << ": infeasible without α";
-        EXPECT_NEAR(e.rotation_norm(), predicted.norm(), 1e-12 * predicted.norm()) << "seed " << seed;
+        EXPECT_NEAR(e.rotation_norm(), predicted.norm(), 1e-12 * predicted.norm())
+            << "seed " << seed;
         ++infeasible;
       }
       if (alpha_factor == 0.0) {

@@ -1,7 +1,7 @@
 // belta_kumar under changes of frame, compared point by point (not coefficient by coefficient, so
-// that the sign of S(t) does not matter): a world-frame change S_i ↦ S_i G moves every body point of
-// the motion by G; a body-frame change S_i ↦ G S_i with the reference point, the body's centre and
-// its inertia carried into the new body coordinates should describe the same physical motion.
+// that the sign of S(t) does not matter): a world-frame change S_i ↦ S_i G moves every body point
+// of the motion by G; a body-frame change S_i ↦ G S_i with the reference point, the body's centre
+// and its inertia carried into the new body coordinates should describe the same physical motion.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,7 +41,8 @@ Defects frame_defects(const MotionProblem& p, const Body& body, const Pose<doubl
     const double t = m.t0() + (m.t1() - m.t0()) * i / 40.0;
     for (const V3& x : {V3(0, 0, 0), V3(1, 0.5, -0.3), V3(-0.7, 1.2, 0.4)}) {
       const V3 y = m.evaluate(t).transform_point(x);
-      d.world = std::max(d.world, (mw.evaluate(t).transform_point(x) - g.transform_point(y)).norm());
+      d.world =
+          std::max(d.world, (mw.evaluate(t).transform_point(x) - g.transform_point(y)).norm());
       d.body = std::max(d.body, (mb.evaluate(t).transform_point(gi.transform_point(x)) - y).norm());
     }
   }
@@ -55,12 +56,14 @@ TEST(BeltaKumarFrames, WorldAndBodyFrameChanges) {
     for (int k = 0; k < 5; ++k) {
       const Pose<double> g = test::random_pose(rng, 1.0);
       const Defects unit = frame_defects(p, Body::unit_cube_at(p.reference_point), g);
-      const Defects box = frame_defects(p, Body::box(V3(0.5, 1.5, 3.0), 2.0, V3(0.2, -0.3, 0.4)), g);
+      const Defects box =
+          frame_defects(p, Body::box(V3(0.5, 1.5, 3.0), 2.0, V3(0.2, -0.3, 0.4)), g);
       worst.world = std::max({worst.world, unit.world, box.world});
       worst.body = std::max({worst.body, unit.body, box.body});
     }
   }
-  std::cout << "[ belta_kumar frames ] worst world " << worst.world << ", body " << worst.body << '\n';
+  std::cout << "[ belta_kumar frames ] worst world " << worst.world << ", body " << worst.body
+            << '\n';
   EXPECT_LT(worst.world, 1e-9);
   EXPECT_LT(worst.body, 1e-9);
 }

@@ -52,8 +52,9 @@ struct Worst {
 /// Every pose (S(t_k) = P_k coefficient-wise, relative to 1 + max|P_k|), every velocity (v and Ω of
 /// the reference point, relative to 1 + |expected|) and every end acceleration (a and dΩ/dt) of c
 /// is met by m to the given tolerances.
-Worst expect_meets(const BSplineMotion<double>& m, const std::vector<PoseConstraint>& c, const V3& r,
-                   double pose_tol, double velocity_tol, double acceleration_tol, const std::string& what) {
+Worst expect_meets(const BSplineMotion<double>& m, const std::vector<PoseConstraint>& c,
+                   const V3& r, double pose_tol, double velocity_tol, double acceleration_tol,
+                   const std::string& what) {
   Worst w;
   for (std::size_t k = 0; k < c.size(); ++k) {
     const Kinematics<double> kin = kinematics(m, c[k].t, r);
@@ -67,8 +68,9 @@ Worst expect_meets(const BSplineMotion<double>& m, const std::vector<PoseConstra
       w.velocity = std::max(w.velocity, ev);
     }
     if (c[k].rate) {
-      const double ea = std::max(rel(kin.acceleration, c[k].rate->acceleration),
-                                 rel(kin.angular_acceleration_world, c[k].rate->angular_acceleration));
+      const double ea =
+          std::max(rel(kin.acceleration, c[k].rate->acceleration),
+                   rel(kin.angular_acceleration_world, c[k].rate->angular_acceleration));
       EXPECT_LT(ea, acceleration_tol) << what << " acceleration " << k;
       w.acceleration = std::max(w.acceleration, ea);
     }
@@ -118,7 +120,8 @@ TEST(BSplineHermite, VelocityAtEveryPoseIsMet) {
         BSplineOptions opt;
         opt.degree = d;
         opt.reference_point = test::random_vector(rng, 1.0) + V3(0.5, -0.5, 0.5);
-        const std::string what = "d " + std::to_string(d) + " n " + std::to_string(n) + " seed " + std::to_string(seed);
+        const std::string what =
+            "d " + std::to_string(d) + " n " + std::to_string(n) + " seed " + std::to_string(seed);
         std::optional<BSplineMotion<double>> solved_motion;
         try {
           solved_motion = interpolate_bspline(c, opt);
@@ -191,8 +194,10 @@ TEST(BSplineHermite, EndAccelerationsAreMet) {
     const int n = 2 + static_cast<int>(seed % 9);
     std::vector<PoseConstraint> c = random_problem(rng, n, seed % 2 ? 0.5 : 0.0);
     const int which = static_cast<int>(seed % 3);  // 0: start, 1: end, 2: both
-    if (which != 1) c.front().rate = TwistRate{test::random_vector(rng, 2.0), test::random_vector(rng, 1.0)};
-    if (which != 0) c.back().rate = TwistRate{test::random_vector(rng, 2.0), test::random_vector(rng, 1.0)};
+    if (which != 1)
+      c.front().rate = TwistRate{test::random_vector(rng, 2.0), test::random_vector(rng, 1.0)};
+    if (which != 0)
+      c.back().rate = TwistRate{test::random_vector(rng, 2.0), test::random_vector(rng, 1.0)};
     BSplineOptions opt;
     opt.reference_point = V3(-0.3, 0.8, 1.2);
     if (seed % 4 == 3) opt.degree = 3 + static_cast<int>(seed % 5);
@@ -223,8 +228,10 @@ TEST(BSplineHermite, OneSpanIsTheBezierMotionOfTheSameConditions) {
     Rng rng(900 + seed);
     const int n = 3 + static_cast<int>(seed % 3);
     std::vector<PoseConstraint> c = random_problem(rng, n, 0.7);
-    if (seed % 2) c.front().rate = TwistRate{test::random_vector(rng, 1.0), test::random_vector(rng, 0.5)};
-    if (seed % 3 == 0) c.back().rate = TwistRate{test::random_vector(rng, 1.0), test::random_vector(rng, 0.5)};
+    if (seed % 2)
+      c.front().rate = TwistRate{test::random_vector(rng, 1.0), test::random_vector(rng, 0.5)};
+    if (seed % 3 == 0)
+      c.back().rate = TwistRate{test::random_vector(rng, 1.0), test::random_vector(rng, 0.5)};
     const int d = static_cast<int>(condition_total(c)) - 1;
     if (d < 3 || d > 9) continue;
     BSplineOptions bo;
@@ -293,8 +300,10 @@ TEST(BSplineHermite, SmoothMotionAtThousandsOfPoses) {
       for (int k = 0; k < n; ++k) {
         const double t = 2.0 * k / (n - 1);
         const PoseDerivatives<double> s = smooth_derivatives(t);
-        PoseConstraint pc{t, s.pose, Twist{point_velocity(s.pose, s.first, r), angular_velocity_world(s.pose, s.first)},
-                          std::nullopt};
+        PoseConstraint pc{
+            t, s.pose,
+            Twist{point_velocity(s.pose, s.first, r), angular_velocity_world(s.pose, s.first)},
+            std::nullopt};
         if (k == 0 || k == n - 1) {
           const Kinematics<double> kin = kinematics_from_derivatives(t, s, r, 1.0);
           pc.rate = TwistRate{kin.acceleration, kin.angular_acceleration_world};
@@ -313,15 +322,18 @@ TEST(BSplineHermite, SmoothMotionAtThousandsOfPoses) {
                      sci(w.pose) + " " + sci(w.velocity) + " " + sci(w.acceleration));
       double middle = 0, ends = 0;
       for (int k = 0; k + 1 < n; ++k) {
-        const double t = 0.5 * (c[static_cast<std::size_t>(k)].t + c[static_cast<std::size_t>(k) + 1].t);
-        const double e = (m.evaluate(t).transform_point(r) - smooth_motion(t).transform_point(r)).norm();
+        const double t =
+            0.5 * (c[static_cast<std::size_t>(k)].t + c[static_cast<std::size_t>(k) + 1].t);
+        const double e =
+            (m.evaluate(t).transform_point(r) - smooth_motion(t).transform_point(r)).norm();
         double& worst = t > 0.5 && t < 1.5 ? middle : ends;
         worst = std::max(worst, e);
       }
       EXPECT_LT(middle, 1e-9) << what;
       EXPECT_LT(ends, 1e-8) << what;
       (n == 500 ? middle_at_500 : middle_at_3000) = middle;
-      RecordProperty("midpoints d" + std::to_string(d) + " n" + std::to_string(n), sci(middle) + " " + sci(ends));
+      RecordProperty("midpoints d" + std::to_string(d) + " n" + std::to_string(n),
+                     sci(middle) + " " + sci(ends));
     }
     // h shrinks 5.99 times: O(h^4) gives 1290, O(h^3) would give 215.
     if (d == 3) {
@@ -343,7 +355,9 @@ TEST(BSplineHermite, KnotsAreTheAveragesOfTheRepeatedParameters) {
       cond.front() = 2 + (n % 2);
       cond.back() = 2 + ((n / 2) % 2);
       std::vector<double> list;  // L: t_k repeated cond[k] times
-      for (int k = 0; k < n; ++k) list.insert(list.end(), static_cast<std::size_t>(cond[static_cast<std::size_t>(k)]), t[static_cast<std::size_t>(k)]);
+      for (int k = 0; k < n; ++k)
+        list.insert(list.end(), static_cast<std::size_t>(cond[static_cast<std::size_t>(k)]),
+                    t[static_cast<std::size_t>(k)]);
       const int total = static_cast<int>(list.size());
       if (total < d + 1) {
         EXPECT_THROW(bspline_interpolation_knots(t, cond, d), ConstraintError);
@@ -359,22 +373,26 @@ TEST(BSplineHermite, KnotsAreTheAveragesOfTheRepeatedParameters) {
       for (int j = 1; j <= total - 1 - d; ++j) {
         double s = 0;
         for (int i = j; i < j + d; ++i) s += list[static_cast<std::size_t>(i)];
-        EXPECT_NEAR(u[static_cast<std::size_t>(j + d)], s / d, 1e-13 * (1 + std::abs(t.back()))) << d << " " << n;
+        EXPECT_NEAR(u[static_cast<std::size_t>(j + d)], s / d, 1e-13 * (1 + std::abs(t.back())))
+            << d << " " << n;
       }
       // Strictly increasing inside the domain, and Schoenberg–Whitney: u_i < L_i < u_{i+d+1}
       // for every condition but the clamped ends (L_0 = u_0, L_{M−1} = u_{M+d}).
-      for (int j = d; j < total; ++j) EXPECT_LT(u[static_cast<std::size_t>(j)], u[static_cast<std::size_t>(j + 1)]);
+      for (int j = d; j < total; ++j)
+        EXPECT_LT(u[static_cast<std::size_t>(j)], u[static_cast<std::size_t>(j + 1)]);
       for (int i = cond.front(); i < total - cond.back(); ++i) {
         EXPECT_LT(u[static_cast<std::size_t>(i)], list[static_cast<std::size_t>(i)]);
         EXPECT_LT(list[static_cast<std::size_t>(i)], u[static_cast<std::size_t>(i + d + 1)]);
       }
       // The valid knot vector of a degree-d B-spline with M control poses.
-      EXPECT_NO_THROW(BSplineMotion<double>(std::vector<Pose<double>>(static_cast<std::size_t>(total)), u, d));
+      EXPECT_NO_THROW(
+          BSplineMotion<double>(std::vector<Pose<double>>(static_cast<std::size_t>(total)), u, d));
     }
   }
   // With two conditions at the ends and one inside: eq. (9.22), bit for bit.
   const std::vector<double> t = {0.0, 5.0 / 17, 9.0 / 17, 14.0 / 17, 1.0};
-  EXPECT_EQ(bspline_interpolation_knots(t, std::vector<int>{2, 1, 1, 1, 2}, 3), bspline_interpolation_knots(t, 3));
+  EXPECT_EQ(bspline_interpolation_knots(t, std::vector<int>{2, 1, 1, 1, 2}, 3),
+            bspline_interpolation_knots(t, 3));
   // Counts outside 1..3 and mismatched sizes are refused.
   EXPECT_THROW(bspline_interpolation_knots(t, std::vector<int>{2, 0, 1, 1, 2}, 3), ConstraintError);
   EXPECT_THROW(bspline_interpolation_knots(t, std::vector<int>{2, 4, 1, 1, 2}, 3), ConstraintError);
@@ -388,7 +406,8 @@ TEST(BSplineHermite, TheBSplinesOwnRefusals) {
     try {
       interpolate_bspline(c, o);
     } catch (const ConstraintError& e) {
-      return std::make_pair(e.kind(), std::string(e.what()) + " @" + (e.index() ? std::to_string(*e.index()) : "-"));
+      return std::make_pair(
+          e.kind(), std::string(e.what()) + " @" + (e.index() ? std::to_string(*e.index()) : "-"));
     }
     return std::make_pair(Kind::invalid, std::string("accepted"));
   };

@@ -1,4 +1,4 @@
-// Ceres cross-checks of Theorem 5.1, the energy fit, and the seeded random suite (issue 4).
+// Ceres cross-checks of Theorem 5.1, the energy fit, and the seeded random suite.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,8 +27,8 @@ double max_diff(const Pose<double>& a, const Pose<double>& b) {
 Pose<double> random_pose(std::mt19937_64& rng, double scale = 3.0) {
   std::normal_distribution<double> g(0.0, 1.0);
   std::uniform_real_distribution<double> ang(-3.0, 3.0);
-  return Pose<double>::from_position_axis_angle(scale * V3(g(rng), g(rng), g(rng)),
-                                                normalized_axis(V3(g(rng), g(rng), g(rng))), ang(rng));
+  return Pose<double>::from_position_axis_angle(
+      scale * V3(g(rng), g(rng), g(rng)), normalized_axis(V3(g(rng), g(rng), g(rng))), ang(rng));
 }
 V3 random_vec(std::mt19937_64& rng, double scale) {
   std::normal_distribution<double> g(0.0, scale);
@@ -45,7 +45,8 @@ TEST(PoseManifold, PlusMinusAndJacobians) {
     double y[8], back[6];
     ASSERT_TRUE(m.Plus(x.coefficients().data(), d, y));
     // Plus stays on the unit poses.
-    const Pseudoscalar<double> w = Pose<double>(std::array<double, 8>{y[0], y[1], y[2], y[3], y[4], y[5], y[6], y[7]}).norm();
+    const Pseudoscalar<double> w =
+        Pose<double>(std::array<double, 8>{y[0], y[1], y[2], y[3], y[4], y[5], y[6], y[7]}).norm();
     EXPECT_NEAR(w.scalar, 1, 1e-13);
     EXPECT_NEAR(w.omega, 0, 1e-12);
     ASSERT_TRUE(m.Minus(y, x.coefficients().data(), back));
@@ -85,7 +86,8 @@ TEST(CeresEndFit, AgreesWithClosedFormAndFindsOtherRoot) {
     const Pose<double> closed = end_control_pose(s0, p, v, omega, rate);
     // From the identity relative to S0 (S1 = S0), from the absolute identity at S0 = 1, and from
     // a perturbed closed form.
-    std::vector<Pose<double>> starts{s0, closed * g4motion::exp(Pose<double>(0, 0.1, -0.2, 0.05, 0.1, 0.1, -0.1, 0))};
+    std::vector<Pose<double>> starts{
+        s0, closed * g4motion::exp(Pose<double>(0, 0.1, -0.2, 0.05, 0.1, 0.1, -0.1, 0))};
     for (const Pose<double>& start : starts) {
       const EndFitResult r = fit_end_control_pose(s0, p, v, omega, rate, start);
       EXPECT_LT(r.final_cost, 1e-20) << r.brief_report;
@@ -98,8 +100,10 @@ TEST(CeresEndFit, AgreesWithClosedFormAndFindsOtherRoot) {
     worst_other = std::max(worst_other, max_diff(r.s1, other));
     EXPECT_LT(max_diff(r.s1, other), 1e-9) << trial << " " << r.brief_report;
   }
-  std::printf("Ceres vs closed form: worst coefficient difference %.2e (positive root), %.2e (other root)\n",
-              worst, worst_other);
+  std::printf(
+      "Ceres vs closed form: worst coefficient difference %.2e (positive root), %.2e (other "
+      "root)\n",
+      worst, worst_other);
 }
 
 std::vector<PoseConstraint> example(const std::string& name, int& degree) {
@@ -108,13 +112,15 @@ std::vector<PoseConstraint> example(const std::string& name, int& degree) {
   if (!dir) root = root.substr(0, root.rfind("/tests/"));
   std::ifstream in(root + "/papers/mullineux2018/examples.json");
   const nlohmann::json ex = nlohmann::json::parse(in)["examples"][name];
-  auto vec = [](const nlohmann::json& j) { return V3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); };
+  auto vec = [](const nlohmann::json& j) {
+    return V3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+  };
   std::vector<PoseConstraint> c;
   for (const auto& p : ex["poses"]) {
     PoseConstraint k;
     k.t = p["t"].get<double>();
-    k.pose = Pose<double>::from_position_axis_angle(vec(p["position"]), normalized_axis(vec(p["axis"])),
-                                                    p["angle"].get<double>());
+    k.pose = Pose<double>::from_position_axis_angle(
+        vec(p["position"]), normalized_axis(vec(p["axis"])), p["angle"].get<double>());
     if (p.contains("velocity")) k.twist = Twist{vec(p["velocity"]), vec(p["angular_velocity"])};
     c.push_back(k);
   }
@@ -122,7 +128,8 @@ std::vector<PoseConstraint> example(const std::string& name, int& degree) {
   return c;
 }
 
-void expect_meets(const BezierMotion<double>& m, const std::vector<PoseConstraint>& c, const V3& p, double tol) {
+void expect_meets(const BezierMotion<double>& m, const std::vector<PoseConstraint>& c, const V3& p,
+                  double tol) {
   for (const auto& k : c) {
     const Pose<double> s = m.evaluate(k.t), ds = m.derivative(k.t, 1);
     // Same pose (up to a pseudoscalar factor for non-unit family members).
@@ -146,12 +153,14 @@ TEST(CeresEnergyFit, ClosedFormDistanceFromOptimum) {
       EXPECT_LE(r.energy_optimum, r.energy_closed_form * (1 + 1e-12)) << name;
       expect_meets(r.optimum, c, V3::Zero(), 1e-9);
       expect_meets(r.closed_form, c, V3::Zero(), 1e-10);
-      EXPECT_NEAR(motion_energy(r.closed_form, {}, V3::Zero()), r.energy_closed_form, 1e-9 * r.energy_closed_form);
-      std::printf("%s degree %d: energy closed form %.6g, optimum %.6g (closed form %.3g%% above), "
-                  "max control-pose difference %.4g; S0'S1 free parts (%.4f, %.4f) vs unit (%.4f, %.4f)\n",
-                  name, degree + extra, r.energy_closed_form, r.energy_optimum, 100 * r.relative_excess,
-                  r.control_pose_distance, r.start_free.scalar, r.start_free.omega, r.start_unit.scalar,
-                  r.start_unit.omega);
+      EXPECT_NEAR(motion_energy(r.closed_form, {}, V3::Zero()), r.energy_closed_form,
+                  1e-9 * r.energy_closed_form);
+      std::printf(
+          "%s degree %d: energy closed form %.6g, optimum %.6g (closed form %.3g%% above), "
+          "max control-pose difference %.4g; S0'S1 free parts (%.4f, %.4f) vs unit (%.4f, %.4f)\n",
+          name, degree + extra, r.energy_closed_form, r.energy_optimum, 100 * r.relative_excess,
+          r.control_pose_distance, r.start_free.scalar, r.start_free.omega, r.start_unit.scalar,
+          r.start_unit.omega);
     }
   }
 }
@@ -184,7 +193,8 @@ TEST(RandomSuite, ExactDerivativesMeetConstraintsAndCeresAgrees) {
     std::vector<PoseConstraint> c;
     c.push_back({t0, random_pose(rng), twist()});
     std::vector<double> ts;
-    for (int k = 0; k < n - 3; ++k) ts.push_back(t0 + (t1 - t0) * (0.1 + 0.8 * (k + u01(rng)) / (n - 3)));
+    for (int k = 0; k < n - 3; ++k)
+      ts.push_back(t0 + (t1 - t0) * (0.1 + 0.8 * (k + u01(rng)) / (n - 3)));
     std::sort(ts.begin(), ts.end());
     for (double t : ts) c.push_back({t, random_pose(rng), {}});
     c.push_back({t1, random_pose(rng), twist()});
@@ -203,9 +213,11 @@ TEST(RandomSuite, ExactDerivativesMeetConstraintsAndCeresAgrees) {
       }
       if (k.twist) {
         const Pose<double> ds = m.derivative(k.t, 1);
-        const double scale = 1 + k.twist->velocity.norm() + k.twist->angular_velocity.norm() * (1 + s.transform_point(p).norm());
+        const double scale = 1 + k.twist->velocity.norm() +
+                             k.twist->angular_velocity.norm() * (1 + s.transform_point(p).norm());
         const double ev = (point_velocity(s, ds, p) - k.twist->velocity).norm() / scale;
-        const double ew = (angular_velocity_world(s, ds) - k.twist->angular_velocity).norm() / (1 + k.twist->angular_velocity.norm());
+        const double ew = (angular_velocity_world(s, ds) - k.twist->angular_velocity).norm() /
+                          (1 + k.twist->angular_velocity.norm());
         worst_rel = std::max({worst_rel, ev, ew});
         ASSERT_LT(ev, 1e-10) << trial;
         ASSERT_LT(ew, 1e-10) << trial;
@@ -214,16 +226,19 @@ TEST(RandomSuite, ExactDerivativesMeetConstraintsAndCeresAgrees) {
     if (trial % ceres_every == 0) {
       ++ceres_runs;
       const auto& a = signed_c.front();
-      const EndFitResult r = fit_end_control_pose(a.pose, p, a.twist->velocity, a.twist->angular_velocity, rate, a.pose);
+      const EndFitResult r = fit_end_control_pose(a.pose, p, a.twist->velocity,
+                                                  a.twist->angular_velocity, rate, a.pose);
       const double d = max_diff(r.s1, m.control_poses()[1]) / (1 + a.twist->velocity.norm() / rate);
       worst_ceres = std::max(worst_ceres, d);
       EXPECT_LT(d, 1e-9) << trial << " " << r.brief_report;
     }
   }
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  std::printf("random suite: %d constraint sets (degrees 3..8), worst relative constraint error %.2e; "
-              "Ceres on %d: worst difference from the closed form %.2e; %.1f s\n",
-              count, worst_rel, ceres_runs, worst_ceres, secs);
+  const double secs =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::printf(
+      "random suite: %d constraint sets (degrees 3..8), worst relative constraint error %.2e; "
+      "Ceres on %d: worst difference from the closed form %.2e; %.1f s\n",
+      count, worst_rel, ceres_runs, worst_ceres, secs);
 }
 
 }  // namespace

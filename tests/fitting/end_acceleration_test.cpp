@@ -55,8 +55,8 @@ EndProblem draw(test::Rng& rng) {
 struct Derivatives {
   Pose<double> first, second;
 };
-Derivatives end_derivatives(const Pose<double>& s0, const Pose<double>& s1, const Pose<double>& s2, double rate,
-                            const SecondEndRates& r) {
+Derivatives end_derivatives(const Pose<double>& s0, const Pose<double>& s1, const Pose<double>& s2,
+                            double rate, const SecondEndRates& r) {
   return {(s1 - s0) * rate, (s2 - s1) * r.ahead - (s1 - s0) * r.behind};
 }
 
@@ -67,7 +67,8 @@ struct StartPair {
 std::optional<StartPair> start_pair(const EndProblem& e) {
   const Pose<double> s1 = end_control_pose(e.s0, e.p, e.v, e.omega, e.rate());
   try {
-    return StartPair{s1, second_end_control_pose(e.s0, s1, e.p, e.v, e.omega, e.a, e.alpha, e.rate(), e.second())};
+    return StartPair{s1, second_end_control_pose(e.s0, s1, e.p, e.v, e.omega, e.a, e.alpha,
+                                                 e.rate(), e.second())};
   } catch (const InfeasibleSecondEndError&) {
     return std::nullopt;
   }
@@ -75,7 +76,8 @@ std::optional<StartPair> start_pair(const EndProblem& e) {
 
 double scale_of(const EndProblem& e) {
   const double m = e.rate();
-  return 1 + e.a.norm() + e.alpha.norm() * (1 + e.p.norm() + 3) + m * m * (1 + e.v.norm() + e.omega.norm());
+  return 1 + e.a.norm() + e.alpha.norm() * (1 + e.p.norm() + 3) +
+         m * m * (1 + e.v.norm() + e.omega.norm());
 }
 
 TEST(SecondEndConstruction, ExactKinematicsOfTheBuiltMotionMeetEveryConstraintAtBothEnds) {
@@ -90,10 +92,12 @@ TEST(SecondEndConstruction, ExactKinematicsOfTheBuiltMotionMeetEveryConstraintAt
     try {
       cp[0] = e.s0;
       cp[1] = end_control_pose(e.s0, e.p, e.v, e.omega, e.rate());
-      cp[2] = second_end_control_pose(e.s0, cp[1], e.p, e.v, e.omega, e.a, e.alpha, e.rate(), e.second());
+      cp[2] = second_end_control_pose(e.s0, cp[1], e.p, e.v, e.omega, e.a, e.alpha, e.rate(),
+                                      e.second());
       cp[static_cast<std::size_t>(n - 1)] = far_end_control_pose(sn, e.p, e.v, e.omega, e.rate());
-      cp[static_cast<std::size_t>(n - 2)] = far_second_end_control_pose(
-          sn, cp[static_cast<std::size_t>(n - 1)], e.p, e.v, e.omega, e.a, e.alpha, e.rate(), e.second());
+      cp[static_cast<std::size_t>(n - 2)] =
+          far_second_end_control_pose(sn, cp[static_cast<std::size_t>(n - 1)], e.p, e.v, e.omega,
+                                      e.a, e.alpha, e.rate(), e.second());
     } catch (const InfeasibleSecondEndError&) {
       continue;  // counted below: most draws are feasible
     }
@@ -124,7 +128,8 @@ AffineMap acceleration_map(const EndProblem& e, const Pose<double>& s1) {
   auto f = [&](const Pose<double>& s2) {
     const Derivatives d = end_derivatives(e.s0, s1, s2, e.rate(), e.second());
     Eigen::Matrix<double, 6, 1> out;
-    out << point_acceleration(e.s0, d.first, d.second, e.p), angular_acceleration_world(e.s0, d.first, d.second);
+    out << point_acceleration(e.s0, d.first, d.second, e.p),
+        angular_acceleration_world(e.s0, d.first, d.second);
     return out;
   };
   AffineMap m;
@@ -167,7 +172,8 @@ TEST(SecondEndConstruction, LiteralLinearSolveAgreesAndTheFreeDirectionsAreS0Tim
     b.head<6>() << e.a, e.alpha;
     b.head<6>() -= map.offset;
     for (int row = 0; row < 2; ++row) {
-      const int part = row == 0 ? 0 : 7;  // the scalar and εω coefficients of S̄0·S2 are linear in S2
+      // The scalar and εω coefficients of S̄0·S2 are linear in S2.
+      const int part = row == 0 ? 0 : 7;
       for (int j = 0; j < 8; ++j) {
         Pose<double> bj = Pose<double>::zero();
         bj[j] = 1;
@@ -190,8 +196,8 @@ TEST(SecondEndConstruction, EveryFamilyMemberMeetsTheAccelerations) {
     const Pose<double> s1 = end_control_pose(e.s0, e.p, e.v, e.omega, e.rate());
     EndFreeParts<double> free{u(rng), u(rng)};
     if (std::abs(free.scalar) < 0.1) free.scalar = 0.5;
-    const Pose<double> s2 =
-        second_end_control_pose_family(e.s0, s1, e.p, e.v, e.omega, e.a, e.alpha, e.rate(), e.second(), free);
+    const Pose<double> s2 = second_end_control_pose_family(e.s0, s1, e.p, e.v, e.omega, e.a,
+                                                           e.alpha, e.rate(), e.second(), free);
     const Derivatives d = end_derivatives(e.s0, s1, s2, e.rate(), e.second());
     const double tol = 1e-11 * scale_of(e);
     EXPECT_LT((point_acceleration(e.s0, d.first, d.second, e.p) - e.a).norm(), tol) << trial;
@@ -268,16 +274,18 @@ TEST(SecondEndConstruction, LimitsAreContinuous) {
     // Ω → 0, a = 0, α → 0: S2 moves by O(h) (no division by |Ω| anywhere).
     for (const double h : {1e-4, 1e-8, 1e-12}) {
       const Pose<double> near = s2_of(e.omega * h, e.a * h, e.alpha * h);
-      EXPECT_LT(dist(near, at_zero), 10 * h * (1 + e.omega.norm() + e.a.norm() + e.alpha.norm()) * (1 + e.v.norm()))
+      EXPECT_LT(dist(near, at_zero),
+                10 * h * (1 + e.omega.norm() + e.a.norm() + e.alpha.norm()) * (1 + e.v.norm()))
           << trial << " h = " << h;
       const Pose<double> only_alpha = s2_of(small_omega, V3::Zero(), e.alpha * h);
-      EXPECT_LT(dist(only_alpha, s2_of(small_omega, V3::Zero(), V3::Zero())), 10 * h * (1 + e.alpha.norm()))
+      EXPECT_LT(dist(only_alpha, s2_of(small_omega, V3::Zero(), V3::Zero())),
+                10 * h * (1 + e.alpha.norm()))
           << trial;
     }
     // At rest (v = Ω = a = α = 0) the end control poses coincide: S2 = S1 = S0.
     const Pose<double> rest1 = end_control_pose(e.s0, e.p, V3::Zero(), V3::Zero(), m);
-    const Pose<double> rest2 =
-        second_end_control_pose(e.s0, rest1, e.p, V3::Zero(), V3::Zero(), V3::Zero(), V3::Zero(), m, r);
+    const Pose<double> rest2 = second_end_control_pose(e.s0, rest1, e.p, V3::Zero(), V3::Zero(),
+                                                       V3::Zero(), V3::Zero(), m, r);
     EXPECT_LT(dist(rest2, e.s0), 1e-14);
   }
 }
@@ -287,18 +295,19 @@ TEST(SecondEndConstruction, InfeasibleAtLowRatesAndMetAtHigherOnes) {
   const V3 zero = V3::Zero();
   const V3 alpha(0, 0, 100);  // |α| = 100 on [0, 1]: |B_r| ≈ |α|/(2 n(n−1)) needs n(n−1) > 50
   const Pose<double> s1_low = end_control_pose(s0, zero, zero, zero, 5.0);
-  EXPECT_THROW(
-      second_end_control_pose(s0, s1_low, zero, zero, zero, zero, alpha, 5.0, bezier_second_end_rates(5, 0, 1)),
-      InfeasibleSecondEndError);
+  EXPECT_THROW(second_end_control_pose(s0, s1_low, zero, zero, zero, zero, alpha, 5.0,
+                                       bezier_second_end_rates(5, 0, 1)),
+               InfeasibleSecondEndError);
   try {
-    second_end_control_pose(s0, s1_low, zero, zero, zero, zero, alpha, 5.0, bezier_second_end_rates(5, 0, 1));
+    second_end_control_pose(s0, s1_low, zero, zero, zero, zero, alpha, 5.0,
+                            bezier_second_end_rates(5, 0, 1));
   } catch (const InfeasibleSecondEndError& err) {
     EXPECT_NEAR(err.rotation_norm(), 100.0 / (2 * 20), 1e-12);  // |α|/(2·ahead) with Ω = 0
     EXPECT_NE(std::string(err.what()).find("|B_r| = 2.5"), std::string::npos) << err.what();
   }
   const Pose<double> s1 = end_control_pose(s0, zero, zero, zero, 9.0);
-  const Pose<double> s2 =
-      second_end_control_pose(s0, s1, zero, zero, zero, zero, alpha, 9.0, bezier_second_end_rates(9, 0, 1));
+  const Pose<double> s2 = second_end_control_pose(s0, s1, zero, zero, zero, zero, alpha, 9.0,
+                                                  bezier_second_end_rates(9, 0, 1));
   EXPECT_TRUE(s2.is_finite());
 }
 
@@ -320,8 +329,10 @@ TEST(SecondEndConstruction, BSplineSecondRatesGiveTheSecondDerivativeAtBothEnds)
     const auto start = m.evaluate_with_derivatives(knots.front());
     const auto end = m.evaluate_with_derivatives(knots.back());
     const std::size_t l = cp.size() - 1;
-    const Pose<double> start_formula = (cp[2] - cp[1]) * r.start.ahead - (cp[1] - cp[0]) * r.start.behind;
-    const Pose<double> end_formula = (cp[l - 2] - cp[l - 1]) * r.end.ahead - (cp[l - 1] - cp[l]) * r.end.behind;
+    const Pose<double> start_formula =
+        (cp[2] - cp[1]) * r.start.ahead - (cp[1] - cp[0]) * r.start.behind;
+    const Pose<double> end_formula =
+        (cp[l - 2] - cp[l - 1]) * r.end.ahead - (cp[l - 1] - cp[l]) * r.end.behind;
     for (int i = 0; i < 8; ++i) {
       EXPECT_NEAR(start.second[i], start_formula[i], 1e-9 * (1 + std::abs(start_formula[i]))) << d;
       EXPECT_NEAR(end.second[i], end_formula[i], 1e-9 * (1 + std::abs(end_formula[i]))) << d;
@@ -402,7 +413,8 @@ TEST(InterpolateWithAccelerations, ErrorsNameWhatIsWrong) {
   } catch (const ConstraintError& e) {
     EXPECT_EQ(e.kind(), ConstraintError::Kind::invalid);
     EXPECT_EQ(e.index(), std::optional<std::size_t>(1));
-    EXPECT_NE(std::string(e.what()).find("acceleration needs the velocities"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("acceleration needs the velocities"), std::string::npos)
+        << e.what();
   }
   // Too small a degree.
   BezierOptions o;
@@ -425,7 +437,8 @@ TEST(InterpolateWithAccelerations, ErrorsNameWhatIsWrong) {
     EXPECT_EQ(e.kind(), ConstraintError::Kind::infeasible);
     EXPECT_EQ(e.index(), std::optional<std::size_t>(0));
     EXPECT_GT(e.suggested_degree(), 5);
-    EXPECT_NE(std::string(e.what()).find("use degree " + std::to_string(e.suggested_degree())), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("use degree " + std::to_string(e.suggested_degree())),
+              std::string::npos)
         << e.what();
     o.degree = e.suggested_degree();
     EXPECT_NO_THROW(interpolate_bezier(c, o));

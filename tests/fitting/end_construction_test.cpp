@@ -1,4 +1,5 @@
-// Theorem 5.1 (Mullineux, Cripps & Cross 2018, eqs. (10)–(15)) and its closed form (conventions.md).
+// Theorem 5.1 (Mullineux, Cripps & Cross 2018, eqs. (10)–(15)) and its closed form
+// (conventions.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -88,7 +89,8 @@ TEST(EndConstruction, Theorem51AgreesWithClosedForm) {
 TEST(EndConstruction, GeometryOfTheorem51) {
   // S̄0 S1 is the screw T̄0 R0 T0 T (eq. (10)) about the axis through c0 = q0 + ρ0 j in the
   // direction k: the axis point c0 is fixed by T̄q X Tq up to the axial shift 2α k.
-  const Pose<double> s0 = Pose<double>::from_position_axis_angle(V3(1, 2, 3), normalized_axis(V3(1, -1, 2)), 0.7);
+  const Pose<double> s0 =
+      Pose<double>::from_position_axis_angle(V3(1, 2, 3), normalized_axis(V3(1, -1, 2)), 0.7);
   const V3 v(1, 2, -0.5), omega(0.3, -0.2, 0.9);
   const double rate = 3;
   const Pose<double> s1 = end_control_pose(s0, V3::Zero(), v, omega, rate);
@@ -126,12 +128,14 @@ TEST(EndConstruction, FarEndByTimeReversal) {
 }
 
 TEST(EndConstruction, LimitOmegaToZeroIsPureTranslation) {
-  const Pose<double> s0 = Pose<double>::from_position_axis_angle(V3(1, 0, 2), normalized_axis(V3(0, 1, 1)), 1.1);
+  const Pose<double> s0 =
+      Pose<double>::from_position_axis_angle(V3(1, 0, 2), normalized_axis(V3(0, 1, 1)), 1.1);
   const V3 v(2, -1, 0.5), dir(0.3, 0.4, -0.5);
   const double rate = 3;
   const Pose<double> limit = s0 * Pose<double>::translation(v / rate);  // conventions.md
   EXPECT_LT(max_diff(end_control_pose(s0, V3::Zero(), v, V3::Zero().eval(), rate), limit), 1e-15);
-  EXPECT_LT(max_diff(end_control_pose_theorem51(s0, V3::Zero(), v, V3::Zero().eval(), rate), limit), 1e-15);
+  EXPECT_LT(max_diff(end_control_pose_theorem51(s0, V3::Zero(), v, V3::Zero().eval(), rate), limit),
+            1e-15);
   for (double h : {1e-2, 1e-4, 1e-6, 1e-8}) {
     const V3 omega = h * dir;
     // Continuity: the distance to the limit shrinks like |Ω|.
@@ -142,7 +146,8 @@ TEST(EndConstruction, LimitOmegaToZeroIsPureTranslation) {
 }
 
 TEST(EndConstruction, LimitVelocityParallelToOmegaIsScrewThroughQ0) {
-  const Pose<double> s0 = Pose<double>::from_position_axis_angle(V3(-1, 2, 0.5), normalized_axis(V3(1, 0, 1)), -0.4);
+  const Pose<double> s0 =
+      Pose<double>::from_position_axis_angle(V3(-1, 2, 0.5), normalized_axis(V3(1, 0, 1)), -0.4);
   const V3 k = normalized_axis(V3(1, 2, 2));
   const double rate = 3, speed = 0.9, axial = 1.7;
   const V3 omega = speed * k, p(0.2, -0.1, 0.3);
@@ -157,8 +162,12 @@ TEST(EndConstruction, LimitVelocityParallelToOmegaIsScrewThroughQ0) {
   EXPECT_LT(max_diff(end_control_pose_theorem51(s0, p, axial * k, omega, rate), limit), 1e-14);
   const V3 perp = k.cross(V3(1, 0, 0)).normalized();
   for (double h : {1e-2, 1e-5, 1e-8}) {
-    EXPECT_LT(max_diff(end_control_pose(s0, p, (axial * k + h * perp).eval(), omega, rate), limit), 2 * h);
-    EXPECT_LT(max_diff(end_control_pose_theorem51(s0, p, (axial * k + h * perp).eval(), omega, rate), limit), 2 * h);
+    EXPECT_LT(max_diff(end_control_pose(s0, p, (axial * k + h * perp).eval(), omega, rate), limit),
+              2 * h);
+    EXPECT_LT(
+        max_diff(end_control_pose_theorem51(s0, p, (axial * k + h * perp).eval(), omega, rate),
+                 limit),
+        2 * h);
   }
   // v = 0: a pure rotation about the axis through q0, which stays where it is.
   const Pose<double> rot = end_control_pose(s0, p, V3::Zero().eval(), omega, rate);
@@ -210,7 +219,8 @@ TEST(EndConstruction, FamilyMeetsConstraintsForAnyFreeParts) {
   const Pose<double> s0 = random_pose(rng);
   const V3 v(1, 2, 3), omega(0.5, -1, 0.2);
   for (EndRoot root : {EndRoot::positive_cos, EndRoot::negative_cos})
-    EXPECT_LT(max_diff(end_control_pose_family(s0, V3::Zero(), v, omega, 3.0, unit_free_parts(v, omega, 3.0, root)),
+    EXPECT_LT(max_diff(end_control_pose_family(s0, V3::Zero(), v, omega, 3.0,
+                                               unit_free_parts(v, omega, 3.0, root)),
                        end_control_pose(s0, V3::Zero(), v, omega, 3.0, root)),
               1e-14);
 }
@@ -222,15 +232,22 @@ TEST(EndConstruction, DomainAndBSplineRates) {
   EXPECT_DOUBLE_EQ(r.start, 3.0);
   EXPECT_DOUBLE_EQ(r.end, 1.0);
   // On [2, 4] a quartic: the motion's t-derivatives meet the constraints.
-  const Pose<double> s0 = Pose<double>::from_position_axis_angle(V3(1, 1, 1), normalized_axis(V3(0, 0, 1)), 0.3);
-  const Pose<double> s4 = Pose<double>::from_position_axis_angle(V3(5, 1, 0), normalized_axis(V3(1, 0, 0)), 1.0);
-  std::vector<PoseConstraint> c{{2.0, s0, Twist{V3(1, 0, 0), V3(0, 0, 3.5)}}, {4.0, s4, Twist{V3(0, 1, 0), V3(1, 0, 0)}}};
+  const Pose<double> s0 =
+      Pose<double>::from_position_axis_angle(V3(1, 1, 1), normalized_axis(V3(0, 0, 1)), 0.3);
+  const Pose<double> s4 =
+      Pose<double>::from_position_axis_angle(V3(5, 1, 0), normalized_axis(V3(1, 0, 0)), 1.0);
+  std::vector<PoseConstraint> c{{2.0, s0, Twist{V3(1, 0, 0), V3(0, 0, 3.5)}},
+                                {4.0, s4, Twist{V3(0, 1, 0), V3(1, 0, 0)}}};
   BezierOptions opt;
   opt.degree = 4;
   const BezierMotion<double> m = interpolate_bezier(c, opt);
-  EXPECT_LT((point_velocity(m.evaluate(2.0), m.derivative(2.0, 1), V3(0, 0, 0)) - V3(1, 0, 0)).norm(), 1e-13);
-  EXPECT_LT((angular_velocity_world(m.evaluate(2.0), m.derivative(2.0, 1)) - V3(0, 0, 3.5)).norm(), 1e-13);
-  EXPECT_LT((angular_velocity_world(m.evaluate(4.0), m.derivative(4.0, 1)) - V3(1, 0, 0)).norm(), 1e-13);
+  EXPECT_LT(
+      (point_velocity(m.evaluate(2.0), m.derivative(2.0, 1), V3(0, 0, 0)) - V3(1, 0, 0)).norm(),
+      1e-13);
+  EXPECT_LT((angular_velocity_world(m.evaluate(2.0), m.derivative(2.0, 1)) - V3(0, 0, 3.5)).norm(),
+            1e-13);
+  EXPECT_LT((angular_velocity_world(m.evaluate(4.0), m.derivative(4.0, 1)) - V3(1, 0, 0)).norm(),
+            1e-13);
   // |Ω| = 3.5 needs 2n/(t1 − t0) = n > 3.5: degree 3 is refused on [2, 4] and naming 4.
   opt.degree = 3;
   try {
@@ -246,9 +263,10 @@ TEST(EndConstruction, DomainAndBSplineRates) {
 template <class T>
 void multiprecision_case() {
   using std::abs;
-  const Pose<T> s0 = Pose<T>::from_position_axis_angle(Vector3<T>(T(1), T(2), T(3)),
-                                                       normalized_axis(Vector3<T>(T(1), T(-1), T(2))), T(0.7));
-  const Vector3<T> v(T(1), T(2), T(-0.5)), omega(T(0.3), T(-0.2), T(0.9)), p(T(0.1), T(0.2), T(0.3));
+  const Pose<T> s0 = Pose<T>::from_position_axis_angle(
+      Vector3<T>(T(1), T(2), T(3)), normalized_axis(Vector3<T>(T(1), T(-1), T(2))), T(0.7));
+  const Vector3<T> v(T(1), T(2), T(-0.5)), omega(T(0.3), T(-0.2), T(0.9)),
+      p(T(0.1), T(0.2), T(0.3));
   const T rate(3);
   const Pose<T> a = end_control_pose(s0, p, v, omega, rate);
   const Pose<T> b = end_control_pose_theorem51(s0, p, v, omega, rate);

@@ -1,6 +1,6 @@
 // The three worked examples of Mullineux, Cripps & Cross (2018), Section 6, from
-// papers/mullineux2018/examples.json (inputs as reconstructed in conventions.md; printed control poses
-// and Tables 1–3), and the interpolation properties they rely on.
+// papers/mullineux2018/examples.json (inputs as reconstructed in conventions.md; printed control
+// poses and Tables 1–3), and the interpolation properties they rely on.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,7 +21,9 @@ using namespace g4motion::fitting;
 using V3 = Vector3<double>;
 using nlohmann::json;
 
-V3 vec(const json& j) { return V3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()); }
+V3 vec(const json& j) {
+  return V3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>());
+}
 
 json load_examples() {
   const char* dir = std::getenv("G4MOTION_SOURCE_DIR");
@@ -40,9 +42,10 @@ std::vector<PoseConstraint> constraints_of(const json& ex) {
     PoseConstraint k;
     k.t = p.at("t").get<double>();
     // Pose (r, a, γ) = R(a, γ) T(r), axis normalized (conventions.md, Section 6).
-    k.pose = Pose<double>::from_position_axis_angle(vec(p.at("position")), normalized_axis(vec(p.at("axis"))),
-                                                    p.at("angle").get<double>());
-    if (p.contains("velocity")) k.twist = Twist{vec(p.at("velocity")), vec(p.at("angular_velocity"))};
+    k.pose = Pose<double>::from_position_axis_angle(
+        vec(p.at("position")), normalized_axis(vec(p.at("axis"))), p.at("angle").get<double>());
+    if (p.contains("velocity"))
+      k.twist = Twist{vec(p.at("velocity")), vec(p.at("angular_velocity"))};
     c.push_back(k);
   }
   return c;
@@ -61,7 +64,8 @@ double check_printed(const BezierMotion<double>& m, const json& printed, const s
   EXPECT_EQ(printed.size(), m.control_poses().size());
   for (std::size_t i = 0; i < printed.size(); ++i)
     for (int q = 0; q < 8; ++q) {
-      const double d = std::abs(printed[i][static_cast<std::size_t>(q)].get<double>() - m.control_poses()[i][q]);
+      const double d =
+          std::abs(printed[i][static_cast<std::size_t>(q)].get<double>() - m.control_poses()[i][q]);
       worst = std::max(worst, d);
       EXPECT_LE(d, 0.0005 + 1e-9) << name << " S" << i << " coefficient " << q;
     }
@@ -69,14 +73,18 @@ double check_printed(const BezierMotion<double>& m, const json& printed, const s
 }
 
 // The table of derived properties (Tables 1–3) against the exact derivatives of the motion.
-void check_table(const BezierMotion<double>& m, const json& table, const V3& p, const std::string& name) {
+void check_table(const BezierMotion<double>& m, const json& table, const V3& p,
+                 const std::string& name) {
   for (const auto& [key, t] : {std::pair<std::string, double>{"t0", m.t0()}, {"t1", m.t1()}}) {
     const json& row = table.at(key);
     const Pose<double> s = m.evaluate(t), ds = m.derivative(t, 1);
     const double tol = 5e-5 + 1e-9;  // the tables print 5 (sometimes 4) decimals
-    EXPECT_LT((s.transform_point(p) - vec(row.at("r"))).lpNorm<Eigen::Infinity>(), tol) << name << key;
-    EXPECT_LT((point_velocity(s, ds, p) - vec(row.at("v"))).lpNorm<Eigen::Infinity>(), tol) << name << key;
-    EXPECT_LT((angular_velocity_world(s, ds) - vec(row.at("Omega"))).lpNorm<Eigen::Infinity>(), tol) << name << key;
+    EXPECT_LT((s.transform_point(p) - vec(row.at("r"))).lpNorm<Eigen::Infinity>(), tol)
+        << name << key;
+    EXPECT_LT((point_velocity(s, ds, p) - vec(row.at("v"))).lpNorm<Eigen::Infinity>(), tol)
+        << name << key;
+    EXPECT_LT((angular_velocity_world(s, ds) - vec(row.at("Omega"))).lpNorm<Eigen::Infinity>(), tol)
+        << name << key;
     const auto paa = s.to_position_axis_angle();
     EXPECT_NEAR(paa.angle, row.at("gamma").get<double>(), tol) << name << key;
     if (paa.axis_defined) {
@@ -132,15 +140,16 @@ TEST(PaperExamples, Example2PlanarQuarticMeetsConstraints) {
 }
 
 TEST(PaperExamples, FiniteDifferencesOfTheTablesAreNotExact) {
-  // conventions.md: the tables agree with exact derivatives, not with step-0.001 differences. Report
-  // the central-difference error of example 3's end velocity (the motion is extrapolated).
+  // conventions.md: the tables agree with exact derivatives, not with step-0.001 differences.
+  // Report the central-difference error of example 3's end velocity (the motion is extrapolated).
   const json ex = load_examples().at("examples").at("example3");
   const BezierMotion<double> m = solve(ex);
   const double h = 0.001;
   const V3 p = V3::Zero();
   const V3 fd = (m.evaluate(h).transform_point(p) - m.evaluate(-h).transform_point(p)) / (2 * h);
   const V3 exact = point_velocity(m.evaluate(0.0), m.derivative(0.0, 1), p);
-  std::printf("example 3: central difference (h = 0.001) of v0 is off by %.2e\n", (fd - exact).norm());
+  std::printf("example 3: central difference (h = 0.001) of v0 is off by %.2e\n",
+              (fd - exact).norm());
   EXPECT_GT((fd - exact).norm(), 1e-5);
   EXPECT_LT((exact - V3(12, -12, -16)).norm(), 1e-12);
 }
@@ -150,12 +159,13 @@ TEST(Interpolation, QuarticMidFormulaIsTheLinearSolve) {
   std::normal_distribution<double> g;
   for (int trial = 0; trial < 50; ++trial) {
     auto rp = [&] {
-      return Pose<double>::from_position_axis_angle(V3(g(rng), g(rng), g(rng)) * 3,
-                                                    normalized_axis(V3(g(rng), g(rng), g(rng))), g(rng));
+      return Pose<double>::from_position_axis_angle(
+          V3(g(rng), g(rng), g(rng)) * 3, normalized_axis(V3(g(rng), g(rng), g(rng))), g(rng));
     };
-    std::vector<PoseConstraint> c{{0.0, rp(), Twist{V3(g(rng), g(rng), g(rng)), V3(g(rng), g(rng), g(rng))}},
-                                  {0.5, rp(), {}},
-                                  {1.0, rp(), Twist{V3(g(rng), g(rng), g(rng)), V3(g(rng), g(rng), g(rng))}}};
+    std::vector<PoseConstraint> c{
+        {0.0, rp(), Twist{V3(g(rng), g(rng), g(rng)), V3(g(rng), g(rng), g(rng))}},
+        {0.5, rp(), {}},
+        {1.0, rp(), Twist{V3(g(rng), g(rng), g(rng)), V3(g(rng), g(rng), g(rng))}}};
     const BezierMotion<double> m = interpolate_bezier(c);
     ASSERT_EQ(m.degree(), 4);
     const auto& s = m.control_poses();
@@ -168,12 +178,13 @@ TEST(Interpolation, InteriorPosesAndVelocitiesAreMet) {
   std::mt19937_64 rng(9);
   std::normal_distribution<double> g;
   auto rp = [&] {
-    return Pose<double>::from_position_axis_angle(V3(g(rng), g(rng), g(rng)) * 3,
-                                                  normalized_axis(V3(g(rng), g(rng), g(rng))), g(rng));
+    return Pose<double>::from_position_axis_angle(
+        V3(g(rng), g(rng), g(rng)) * 3, normalized_axis(V3(g(rng), g(rng), g(rng))), g(rng));
   };
   auto rt = [&] { return Twist{V3(g(rng), g(rng), g(rng)), V3(g(rng), g(rng), g(rng)) * 0.5}; };
   const V3 p(0.3, -0.2, 0.1);
-  std::vector<PoseConstraint> c{{-1.0, rp(), rt()}, {-0.2, rp(), {}}, {0.4, rp(), rt()}, {1.1, rp(), {}}, {2.0, rp(), rt()}};
+  std::vector<PoseConstraint> c{
+      {-1.0, rp(), rt()}, {-0.2, rp(), {}}, {0.4, rp(), rt()}, {1.1, rp(), {}}, {2.0, rp(), rt()}};
   for (int extra : {0, 2}) {
     BezierOptions opt;
     opt.reference_point = p;
@@ -204,7 +215,8 @@ TEST(Interpolation, SignRule) {
   // As given: the pose (r, a, γ) keeps the sign of cos(γ/2); γ and γ + 2π differ by the sign and
   // give different motions. The continuous rule flips the second.
   const Pose<double> a = Pose<double>::from_position_axis_angle(V3(0, 0, 0), V3(0, 0, 1), 0.0);
-  const Pose<double> b = Pose<double>::from_position_axis_angle(V3(1, 0, 0), V3(0, 0, 1), 0.5 + 2 * std::numbers::pi);
+  const Pose<double> b =
+      Pose<double>::from_position_axis_angle(V3(1, 0, 0), V3(0, 0, 1), 0.5 + 2 * std::numbers::pi);
   std::vector<PoseConstraint> c{{0.0, a, {}}, {1.0, b, {}}};
   EXPECT_LT(interpolate_bezier(c).control_poses()[1].scalar(), 0);
   BezierOptions opt;
@@ -220,7 +232,10 @@ TEST(Interpolation, BSplineThroughPosesWithEndVelocities) {
     double t = 0;
     for (int i = 0; i < 12; ++i) {
       t += 0.3 + std::abs(g(rng)) * 0.2;
-      c.push_back({t, Pose<double>::from_position_axis_angle(V3(std::sin(t), std::cos(t), t), V3(0, 0, 1), 0.3 * t), {}});
+      c.push_back({t,
+                   Pose<double>::from_position_axis_angle(V3(std::sin(t), std::cos(t), t),
+                                                          V3(0, 0, 1), 0.3 * t),
+                   {}});
     }
     c.front().twist = Twist{V3(1, 0, 0.5), V3(0.1, 0, 0.9)};
     c.back().twist = Twist{V3(0, -1, 0.5), V3(0, 0.2, 0.4)};
@@ -235,7 +250,8 @@ TEST(Interpolation, BSplineThroughPosesWithEndVelocities) {
       for (int q = 0; q < 8; ++q) EXPECT_NEAR(s[q], k.pose[q], 1e-11) << d;
       if (k.twist) {
         const Pose<double> ds = m.derivative(k.t, 1);
-        EXPECT_LT((point_velocity(s, ds, opt.reference_point) - k.twist->velocity).norm(), 1e-11) << d;
+        EXPECT_LT((point_velocity(s, ds, opt.reference_point) - k.twist->velocity).norm(), 1e-11)
+            << d;
         EXPECT_LT((angular_velocity_world(s, ds) - k.twist->angular_velocity).norm(), 1e-11) << d;
       }
     }
@@ -263,7 +279,8 @@ TEST(Interpolation, SolutionFamilyMeetsLargeOmega) {
   // |Ω0| = 8 ≥ 2n = 6 at degree 3: no unit S1; the family option meets the constraints anyway.
   const Pose<double> a = Pose<double>::from_position_axis_angle(V3(0, 0, 0), V3(0, 0, 1), 0.0);
   const Pose<double> b = Pose<double>::from_position_axis_angle(V3(3, 1, 0), V3(1, 0, 0), 1.0);
-  std::vector<PoseConstraint> c{{0.0, a, Twist{V3(1, 2, 0), V3(0, 0, 8)}}, {1.0, b, Twist{V3(0, 1, 1), V3(1, 0, 0)}}};
+  std::vector<PoseConstraint> c{{0.0, a, Twist{V3(1, 2, 0), V3(0, 0, 8)}},
+                                {1.0, b, Twist{V3(0, 1, 1), V3(1, 0, 0)}}};
   BezierOptions opt;
   opt.degree = 3;
   EXPECT_THROW(interpolate_bezier(c, opt), ConstraintError);

@@ -20,7 +20,8 @@ namespace g4motion::fitting {
 namespace {
 
 /// d + 1 copies of t.front(), the interior knots, d + 1 copies of t.back().
-std::vector<double> clamped(const std::vector<double>& t, int d, const std::vector<double>& interior) {
+std::vector<double> clamped(const std::vector<double>& t, int d,
+                            const std::vector<double>& interior) {
   std::vector<double> u(static_cast<std::size_t>(d + 1), t.front());
   u.insert(u.end(), interior.begin(), interior.end());
   u.insert(u.end(), static_cast<std::size_t>(d + 1), t.back());
@@ -55,7 +56,8 @@ TEST(InterpolationKnots, NurbsBookExample91CubicWithEndDerivatives) {
 TEST(InterpolationKnots, QuadraticKnotsAreTheMidpointsOfTheParameters) {
   // d = 2: u_{j+3} = (t_j + t_{j+1})/2, j = 0..N−2.
   const std::vector<double> t = {0.0, 0.1, 0.4, 0.5, 0.9, 1.0};
-  expect_knots(bspline_interpolation_knots(t, 2), clamped(t, 2, {0.05, 0.25, 0.45, 0.7, 0.95}), 1e-15);
+  expect_knots(bspline_interpolation_knots(t, 2), clamped(t, 2, {0.05, 0.25, 0.45, 0.7, 0.95}),
+               1e-15);
 }
 
 TEST(InterpolationKnots, QuarticWithSeveralInteriorKnots) {

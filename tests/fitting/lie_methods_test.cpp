@@ -2,12 +2,13 @@
 // examples (papers/mullineux2018/examples.json, read directly: io's spec parser is a later layer)
 // and on 240 seeded random problems of 2–5 poses, with and without interior and end velocities,
 // each method passes through every pose, gives every reference-point velocity and world angular
-// velocity — the given ones, and where none is given the shared rule's (problem.hpp, with_twists)
-// — and is C¹ at the breakpoints (S′ from the left and right segments agree). Tolerances: pose
-// coefficients 1e-12·(1 + max|S|), velocities and S′ 1e-11·(1 + |expected|) (relative; issue 8
-// asks for 1e-9; the measured worst, ~2e-14, is printed). Also: a two-pose problem without
-// velocities gives the screw motion itself (screw_bezier) and its rotation (product_bezier), a
-// uniform screw is reproduced by screw_bezier, and an |Ω| at or above 6π/h is refused.
+// velocity — the given ones, and where none is given the shared rule's (problem.hpp, with_twists) —
+// and is C¹ at the breakpoints (S′ from the left and right segments agree). Tolerances: pose
+// coefficients 1e-12·(1 + max|S|), velocities and S′ 1e-11·(1 + |expected|) (relative; the
+// comparison's tolerance is 1e-9; the measured worst, ~2e-14, is printed). Also: a two-pose problem
+// without velocities gives the screw motion itself (screw_bezier) and its rotation
+// (product_bezier), a uniform screw is reproduced by screw_bezier, and an |Ω| at or above 6π/h is
+// refused.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -47,7 +48,8 @@ MotionProblem random_problem(std::uint64_t seed) { return test::random_motion_pr
 
 /// Every constraint of with_twists(problem) is met and the motion is C¹ at the breakpoints.
 template <class M>
-void expect_meets(const PiecewiseMotion<M>& m, const MotionProblem& pr, Worst& worst, const std::string& what) {
+void expect_meets(const PiecewiseMotion<M>& m, const MotionProblem& pr, Worst& worst,
+                  const std::string& what) {
   test::expect_meets_constraints(m, pr, worst, what);
 }
 
@@ -73,7 +75,8 @@ TEST(LieMethods, RandomProblemsMeetEveryConstraintAndAreC1) {
   int interior_filled = 0, interior_given = 0;
   for (std::uint64_t seed = 1; seed <= 240; ++seed) {
     const MotionProblem pr = random_problem(seed);
-    for (std::size_t k = 1; k + 1 < pr.poses.size(); ++k) (pr.poses[k].twist ? interior_given : interior_filled)++;
+    for (std::size_t k = 1; k + 1 < pr.poses.size(); ++k)
+      (pr.poses[k].twist ? interior_given : interior_filled)++;
     expect_meets(screw_bezier(pr), pr, screw, "screw seed " + std::to_string(seed));
     expect_meets(product_bezier(pr), pr, product, "product seed " + std::to_string(seed));
   }
@@ -97,7 +100,8 @@ TEST(LieMethods, WithoutVelocitiesTheSharedRuleIsUsed) {
     expect_meets(p, pr, w, "product");
     const std::vector<PoseConstraint> rule = with_twists(pr);
     MotionProblem other = pr;
-    other.poses.front().twist = Twist{rule.front().twist->velocity + V3(0.5, 0, 0), rule.front().twist->angular_velocity};
+    other.poses.front().twist =
+        Twist{rule.front().twist->velocity + V3(0.5, 0, 0), rule.front().twist->angular_velocity};
     const double t = 0.5 * (pr.poses[0].t + pr.poses[1].t);
     EXPECT_GT(max_abs_diff(screw_bezier(other).evaluate(t), s.evaluate(t)), 1e-4);
     EXPECT_GT(max_abs_diff(product_bezier(other).evaluate(t), p.evaluate(t)), 1e-4);
@@ -121,7 +125,9 @@ TEST(LieMethods, TwoPosesWithoutVelocitiesGiveTheScrewMotion) {
       const P want = a * exp(c * (t + 0.2));
       EXPECT_LT(max_abs_diff(s.evaluate(t), want), 1e-12) << t;
       const P rot_want = ProductBezierMotion<double>::rotation_part(want);
-      EXPECT_LT(max_abs_diff(ProductBezierMotion<double>::rotation_part(p.evaluate(t)), rot_want), 1e-12) << t;
+      EXPECT_LT(max_abs_diff(ProductBezierMotion<double>::rotation_part(p.evaluate(t)), rot_want),
+                1e-12)
+          << t;
     }
   }
 }
@@ -138,7 +144,8 @@ TEST(LieMethods, AUniformScrewIsReproducedByScrewBezier) {
     for (double t : {0.0, 0.6, 1.1, 2.0}) pr.poses.push_back({t, s0 * exp(w * t), std::nullopt});
     pr.poses[1].twist = twist_of(pr.poses[1].pose, w, r);  // given, and equal to the rule's
     const auto m = screw_bezier(pr);
-    for (double t = 0; t <= 2.0; t += 0.125) EXPECT_LT(max_abs_diff(m.evaluate(t), s0 * exp(w * t)), 1e-11) << t;
+    for (double t = 0; t <= 2.0; t += 0.125)
+      EXPECT_LT(max_abs_diff(m.evaluate(t), s0 * exp(w * t)), 1e-11) << t;
   }
 }
 

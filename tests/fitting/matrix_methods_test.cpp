@@ -58,8 +58,10 @@ void expect_derivatives(const BK& m, Worst& worst, const std::string& what) {
     for (double u : {0.13, 0.37, 0.61, 0.87}) {
       const double t = s.t0() + u * (s.t1() - s.t0());
       const PoseDerivatives<double> d = m.evaluate_with_derivatives(t);
-      const P fd1 = finite_difference([&](double x) { return m.evaluate(x); }, t, h, FiniteDifference::kCentral);
-      const P fd2 = finite_difference([&](double x) { return m.derivative(x, 1); }, t, h, FiniteDifference::kCentral);
+      const P fd1 = finite_difference([&](double x) { return m.evaluate(x); }, t, h,
+                                      FiniteDifference::kCentral);
+      const P fd2 = finite_difference([&](double x) { return m.derivative(x, 1); }, t, h,
+                                      FiniteDifference::kCentral);
       const double e1 = max_abs_diff(fd1, d.first) / std::max(1.0, max_abs(d.first));
       const double e2 = max_abs_diff(fd2, d.second) / std::max(1.0, max_abs(d.second));
       EXPECT_LT(e1, 1e-6) << what << " S′ at " << t;
@@ -94,7 +96,8 @@ TEST(BeltaKumar, RandomProblemsMeetEveryConstraintAndAreC1) {
   int interior_filled = 0, interior_given = 0;
   for (std::uint64_t seed = 1; seed <= 240; ++seed) {
     const MotionProblem pr = test::random_motion_problem(seed);
-    for (std::size_t k = 1; k + 1 < pr.poses.size(); ++k) (pr.poses[k].twist ? interior_given : interior_filled)++;
+    for (std::size_t k = 1; k + 1 < pr.poses.size(); ++k)
+      (pr.poses[k].twist ? interior_given : interior_filled)++;
     for (const Body& body : {Body::unit_cube_at(), off_centre_box()}) {
       const BK m = belta_kumar(pr, body);
       expect_meets(m, pr, w, "seed " + std::to_string(seed));
@@ -136,20 +139,25 @@ TEST(BeltaKumar, ASphericalInertiaGivesTheUnweightedPolarProjectionOfTheMatrixHe
     const BK m = belta_kumar(pr, sphere);
     const BK cube = belta_kumar(pr, Body::unit_cube_at());
     for (std::size_t k = 0; k + 1 < c.size(); ++k) {
-      const EndMatrices a = end_matrices(c[k], pr.reference_point), b = end_matrices(c[k + 1], pr.reference_point);
+      const EndMatrices a = end_matrices(c[k], pr.reference_point),
+                        b = end_matrices(c[k + 1], pr.reference_point);
       const double h = c[k + 1].t - c[k].t;
       const M4 ctrl[4] = {a.m, a.m + h / 3 * a.dm, b.m - h / 3 * b.dm, b.m};
       for (double u : {0.2, 0.5, 0.8}) {
         const double t = c[k].t + u * h;
         M4 x = M4::Zero();
         for (int i = 0; i < 4; ++i) x += bernstein(3, i, u) * ctrl[i];
-        EXPECT_LT((m.segment(k).hermite_matrix(t) - x).cwiseAbs().maxCoeff(), 1e-11 * (1 + x.cwiseAbs().maxCoeff()));
-        const Eigen::JacobiSVD<M3> svd(x.topLeftCorner<3, 3>(), Eigen::ComputeFullU | Eigen::ComputeFullV);
+        EXPECT_LT((m.segment(k).hermite_matrix(t) - x).cwiseAbs().maxCoeff(),
+                  1e-11 * (1 + x.cwiseAbs().maxCoeff()));
+        const Eigen::JacobiSVD<M3> svd(x.topLeftCorner<3, 3>(),
+                                       Eigen::ComputeFullU | Eigen::ComputeFullV);
         M3 rot = svd.matrixU() * svd.matrixV().transpose();
-        if (rot.determinant() < 0) rot = svd.matrixU() * V3(1, 1, -1).asDiagonal() * svd.matrixV().transpose();
+        if (rot.determinant() < 0)
+          rot = svd.matrixU() * V3(1, 1, -1).asDiagonal() * svd.matrixV().transpose();
         const P s = m.evaluate(t);
         EXPECT_LT((s.rotation_matrix() - rot).cwiseAbs().maxCoeff(), 1e-12) << seed;
-        EXPECT_LT((s.translation_part() - x.topRightCorner<3, 1>()).norm(), 1e-11 * (1 + x.norm())) << seed;
+        EXPECT_LT((s.translation_part() - x.topRightCorner<3, 1>()).norm(), 1e-11 * (1 + x.norm()))
+            << seed;
         // The unit cube's inertia is spherical too (J = 1/12): the same motion.
         EXPECT_LT(max_abs_diff(cube.evaluate(t), s), 1e-12 * (1 + max_abs(s))) << seed;
         ++checked;
@@ -175,7 +183,9 @@ TEST(BeltaKumar, TheInertiaWeightingMatters) {
     double gap = 0, off_gap = 0;
     for (std::size_t k = 0; k < cube.segment_count(); ++k) {
       const double t = 0.5 * (cube.segment(k).t0() + cube.segment(k).t1());
-      gap = std::max(gap, (box.evaluate(t).rotation_matrix() - cube.evaluate(t).rotation_matrix()).cwiseAbs().maxCoeff());
+      gap = std::max(gap, (box.evaluate(t).rotation_matrix() - cube.evaluate(t).rotation_matrix())
+                              .cwiseAbs()
+                              .maxCoeff());
       off_gap = std::max(off_gap, max_abs_diff(off.evaluate(t), box.evaluate(t)));
     }
     ++problems;
@@ -191,7 +201,8 @@ TEST(BeltaKumar, TheInertiaWeightingMatters) {
   for (std::size_t i = 0; i < paper.size(); ++i) {
     const MotionProblem& pr = paper[i];
     const double t = 0.5 * (pr.poses.front().t + pr.poses[1].t);
-    const double d = max_abs_diff(belta_kumar(pr, centred).evaluate(t), belta_kumar(pr, Body{}).evaluate(t));
+    const double d =
+        max_abs_diff(belta_kumar(pr, centred).evaluate(t), belta_kumar(pr, Body{}).evaluate(t));
     if (i == 1) {
       EXPECT_LT(d, 1e-13);
     } else {
@@ -216,8 +227,10 @@ TEST(BeltaKumar, PureTranslationsGiveTheCubicHermiteOfThePositions) {
     const BK m = belta_kumar(pr, off_centre_box());
     for (std::size_t k = 0; k + 1 < c.size(); ++k) {
       const double h = c[k + 1].t - c[k].t;
-      const V3 p0 = c[k].pose.transform_point(pr.reference_point), p3 = c[k + 1].pose.transform_point(pr.reference_point);
-      const V3 ctrl[4] = {p0, p0 + c[k].twist->velocity * (h / 3), p3 - c[k + 1].twist->velocity * (h / 3), p3};
+      const V3 p0 = c[k].pose.transform_point(pr.reference_point),
+               p3 = c[k + 1].pose.transform_point(pr.reference_point);
+      const V3 ctrl[4] = {p0, p0 + c[k].twist->velocity * (h / 3),
+                          p3 - c[k + 1].twist->velocity * (h / 3), p3};
       for (double u : {0.1, 0.45, 0.9}) {
         V3 want = V3::Zero();
         for (int i = 0; i < 4; ++i) want += bernstein(3, i, u) * ctrl[i];
@@ -233,7 +246,8 @@ TEST(BeltaKumar, TheSignOfTheMotionIsContinuous) {
   // S and −S are one rigid motion; the motion's S(t) keeps one sign between the given poses:
   // consecutive samples (1/300 of a segment apart) have quaternions with a positive dot product.
   std::vector<MotionProblem> problems = test::paper_example_problems();
-  for (std::uint64_t seed = 1; seed <= 100; ++seed) problems.push_back(test::random_motion_problem(seed));
+  for (std::uint64_t seed = 1; seed <= 100; ++seed)
+    problems.push_back(test::random_motion_problem(seed));
   for (const MotionProblem& pr : problems) {
     const BK m = belta_kumar(pr, off_centre_box());
     for (const ProjectedHermiteMotion& s : m.segments()) {
@@ -251,7 +265,8 @@ TEST(BeltaKumar, InvalidProblemsAndBodiesAreRefused) {
   MotionProblem pr;
   pr.poses = {{0.0, P(), std::nullopt}, {1.0, P::translation(V3(1, 0, 0)), std::nullopt}};
   EXPECT_NO_THROW(belta_kumar(pr, Body{}));
-  for (const Body& bad : {Body{-1.0, M3::Identity(), V3::Zero()}, Body{1.0, V3(1, 1, 5).asDiagonal(), V3::Zero()}}) {
+  for (const Body& bad :
+       {Body{-1.0, M3::Identity(), V3::Zero()}, Body{1.0, V3(1, 1, 5).asDiagonal(), V3::Zero()}}) {
     try {
       (void)belta_kumar(pr, bad);
       ADD_FAILURE() << "accepted an invalid body";

@@ -78,9 +78,11 @@ TEST(OptimalMotion, TranslationIsTheCubicHermiteInterpolant) {
     EXPECT_NEAR(fine_energy(a.motion, body), ea, 1e-8 * ea);
     expect_constraints_met(a, 1e-12);
     // Three poses with an interior velocity: the sum of the intervals' Hermite energies.
-    MotionProblem three{{at(0, pose(p0), v0, zero), at(1, pose(p1), v1, zero), at(2.5, pose(p2), v2, zero)}};
+    MotionProblem three{
+        {at(0, pose(p0), v0, zero), at(1, pose(p1), v1, zero), at(2.5, pose(p2), v2, zero)}};
     const OptimalMotionResult b = zefran_kumar(three, o);
-    const double eb = body.mass * (hermite_energy(1, V3(p1 - p0), v0, v1) + hermite_energy(1.5, V3(p2 - p1), v1, v2));
+    const double eb = body.mass * (hermite_energy(1, V3(p1 - p0), v0, v1) +
+                                   hermite_energy(1.5, V3(p2 - p1), v1, v2));
     EXPECT_NEAR(b.energy, eb, 1e-8 * eb) << "degree " << degree;
     EXPECT_LE(b.discretisation_error, 1e-8 * eb);
     expect_constraints_met(b, 1e-12);
@@ -89,8 +91,11 @@ TEST(OptimalMotion, TranslationIsTheCubicHermiteInterpolant) {
     // 4v0/h0 − 4v2/h1.
     MotionProblem free{{at(0, pose(p0), v0, zero), at(1, pose(p1)), at(2.5, pose(p2), v2, zero)}};
     const OptimalMotionResult c = zefran_kumar(free, o);
-    const V3 v = (12 * (p1 - p0) / 1.0 + 12 * (p2 - p1) / (1.5 * 1.5) - 4 * v0 / 1.0 - 4 * v2 / 1.5) / (8 / 1.0 + 8 / 1.5);
-    const double ec = body.mass * (hermite_energy(1, V3(p1 - p0), v0, v) + hermite_energy(1.5, V3(p2 - p1), v, v2));
+    const V3 v =
+        (12 * (p1 - p0) / 1.0 + 12 * (p2 - p1) / (1.5 * 1.5) - 4 * v0 / 1.0 - 4 * v2 / 1.5) /
+        (8 / 1.0 + 8 / 1.5);
+    const double ec = body.mass * (hermite_energy(1, V3(p1 - p0), v0, v) +
+                                   hermite_energy(1.5, V3(p2 - p1), v, v2));
     EXPECT_NEAR(c.energy, ec, 1e-8 * ec) << "degree " << degree;
     EXPECT_LT(ec, eb);
     expect_constraints_met(c, 1e-12);
@@ -122,12 +127,13 @@ TEST(OptimalMotion, PrincipalAxisRotationIsTheCubicInTheAngle) {
       o.quadrature_nodes = 12;  // so that the quadrature error is below the discretisation error
       const OptimalMotionResult r = zefran_kumar(problem, o);
       const double error = r.energy - exact;
-      std::printf("  rotation: degree %d, K = %d: E_K = %.12g, E_2K = %.12g, exact %.12g, E_K − exact = %.3g, "
-                  "|E_K − E_2K| = %.3g, fine quadrature %.12g, %d + %d iterations, %.2f + %.2f ms\n",
-                  degree, spans, r.energy, r.energy_half_step, exact, error, r.discretisation_error,
-                  fine_energy(r.motion, body),
-                  r.solve.iterations, r.solve_half_step->iterations, 1e3 * r.solve.seconds,
-                  1e3 * r.solve_half_step->seconds);
+      std::printf(
+          "  rotation: degree %d, K = %d: E_K = %.12g, E_2K = %.12g, exact %.12g, E_K − exact = "
+          "%.3g, "
+          "|E_K − E_2K| = %.3g, fine quadrature %.12g, %d + %d iterations, %.2f + %.2f ms\n",
+          degree, spans, r.energy, r.energy_half_step, exact, error, r.discretisation_error,
+          fine_energy(r.motion, body), r.solve.iterations, r.solve_half_step->iterations,
+          1e3 * r.solve.seconds, 1e3 * r.solve_half_step->seconds);
       // A feasible curve: not below the optimum (beyond the solver's tolerance).
       EXPECT_GT(error, -1e-9 * exact);
       // The finer energy within the stated error of the exact one; the coarse one within twice
@@ -195,9 +201,11 @@ TEST(OptimalMotion, AngularResidualIsTheRateOfAngularMomentum) {
       const V3 dl = (momentum(t + e) - momentum(t - e)) / (2 * e);
       const Matrix3<double> r = m.evaluate(t).normalized().rotation_matrix();
       const V3 expected = lt * body.inertia.inverse() * r.transpose() * dl;  // Lᵀ g
-      const Eigen::Matrix<double, 6, 1> res = covariant_acceleration_residual(
-          m.evaluate_with_derivatives(t), 1.0, lt, body.inertia, body.inertia.inverse(), body.centre);
-      EXPECT_LE((res.tail<3>() - expected).norm(), 1e-6 * std::max(1.0, expected.norm())) << "t = " << t;
+      const Eigen::Matrix<double, 6, 1> res =
+          covariant_acceleration_residual(m.evaluate_with_derivatives(t), 1.0, lt, body.inertia,
+                                          body.inertia.inverse(), body.centre);
+      EXPECT_LE((res.tail<3>() - expected).norm(), 1e-6 * std::max(1.0, expected.norm()))
+          << "t = " << t;
     }
   }
 }
@@ -243,8 +251,8 @@ TEST(OptimalMotion, PaperExamplesBelowTheOtherMethods) {
   for (std::size_t i = 0; i < examples.size(); ++i) {
     const Body body = Body::unit_cube_at(examples[i].reference_point);
     const Compared c = compare(examples[i], body, 1e-10);
-    std::printf("  example %zu: optimum %.10g (± %.2g, quadrature gap %.1e, %.1f ms)", i + 1, c.optimum, c.error,
-                c.quadrature_gap, 1e3 * c.seconds);
+    std::printf("  example %zu: optimum %.10g (± %.2g, quadrature gap %.1e, %.1f ms)", i + 1,
+                c.optimum, c.error, c.quadrature_gap, 1e3 * c.seconds);
     for (const auto& [method, e] : c.others) std::printf(", %s %.10g", method.c_str(), e);
     std::printf("\n");
   }
@@ -254,18 +262,22 @@ TEST(OptimalMotion, RandomProblemsBelowTheOtherMethods) {
   double smallest_ratio = 1e300, seconds = 0, gap = 0;
   const int count = 20;
   for (int seed = 0; seed < count; ++seed) {
-    const MotionProblem problem = test::random_motion_problem(7000 + static_cast<std::uint64_t>(seed));
+    const MotionProblem problem =
+        test::random_motion_problem(7000 + static_cast<std::uint64_t>(seed));
     test::Rng rng(static_cast<std::uint64_t>(seed));
     const Body body = Body::box(V3(1.0, 0.6, 0.3) + test::random_vector(rng, 0.2).cwiseAbs(), 1.5,
                                 test::random_vector(rng, 0.3));
     const Compared c = compare(problem, body, 1e-9);
     seconds += c.seconds;
     gap = std::max(gap, c.quadrature_gap);
-    for (const auto& [method, e] : c.others) smallest_ratio = std::min(smallest_ratio, e / c.optimum);
+    for (const auto& [method, e] : c.others)
+      smallest_ratio = std::min(smallest_ratio, e / c.optimum);
   }
-  std::printf("  %d random problems: smallest energy ratio (other method / optimum) %.6f, worst quadrature gap "
-              "%.1e, mean solve time %.1f ms\n",
-              count, smallest_ratio, gap, 1e3 * seconds / count);
+  std::printf(
+      "  %d random problems: smallest energy ratio (other method / optimum) %.6f, worst quadrature "
+      "gap "
+      "%.1e, mean solve time %.1f ms\n",
+      count, smallest_ratio, gap, 1e3 * seconds / count);
 }
 
 TEST(OptimalMotion, SkipsTheHalfStepAndRefusesBadInput) {

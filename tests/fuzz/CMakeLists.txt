@@ -1,4 +1,4 @@
-# The fuzz targets (README "Fuzzing"): one libFuzzer entry point (LLVMFuzzerTestOneInput) per input
+# The fuzz targets (docs/fuzzing.md): one libFuzzer entry point (LLVMFuzzerTestOneInput) per input
 # reader, tests/fuzz/TARGET.cpp, built two ways:
 #   • G4MOTION_FUZZ (clang only; top-level CMakeLists.txt compiles the whole tree with
 #     -fsanitize=fuzzer-no-link,address,undefined): fuzz_TARGET, linked with libFuzzer's main

@@ -90,8 +90,10 @@ bool small_coefficients(const CalcExact& x) {
   using boost::multiprecision::numerator;
   for (int m = 0; m < kBladeCount; ++m)
     for (const auto& [p, c] : x[m].terms()) {
-      const boost::multiprecision::cpp_int n = abs(numerator(c));  // not auto: an expression template
-      if ((n != 0 && msb(n) >= kMaxCheckedBits) || msb(denominator(c)) >= kMaxCheckedBits) return false;
+      // Not auto: abs(numerator(c)) is an expression template.
+      const boost::multiprecision::cpp_int n = abs(numerator(c));
+      if ((n != 0 && msb(n) >= kMaxCheckedBits) || msb(denominator(c)) >= kMaxCheckedBits)
+        return false;
     }
   return true;
 }
@@ -115,16 +117,19 @@ void check_value(const std::string& program, io::CalcMode mode, const io::CalcVa
     for (int m = 0; m < kBladeCount; ++m)
       for (const auto& [p, c] : (*f)[m].terms())
         if (!std::isfinite(c))
-          finding(std::string(name) + ": a non-finite coefficient of " + blade_name(m) + " in a successful result");
+          finding(std::string(name) + ": a non-finite coefficient of " + blade_name(m) +
+                  " in a successful result");
   }
   if (const auto* e = std::get_if<CalcExact>(&v); e && !small_coefficients(*e)) return;
   // JSON round trip.
   const nlohmann::ordered_json j = io::to_json(v);
   const io::CalcValue back = io::calc_value_from_json(nlohmann::json::parse(j.dump()), mode);
-  if (io::to_json(back) != j) finding(std::string(name) + ": to_json -> calc_value_from_json changed the value");
+  if (io::to_json(back) != j)
+    finding(std::string(name) + ": to_json -> calc_value_from_json changed the value");
   const std::size_t notes = io::truncation_notes(v).size();
   const std::size_t bounded = std::visit([](const auto& x) { return bounded_coefficients(x); }, v);
-  if (notes != bounded) finding(std::string(name) + ": truncation_notes does not match the O() bounds");
+  if (notes != bounded)
+    finding(std::string(name) + ": truncation_notes does not match the O() bounds");
   const std::string text = io::to_text(v);
   if (text.empty()) finding(std::string(name) + ": empty to_text");
   const auto* x = std::get_if<CalcExact>(&v);
@@ -140,7 +145,8 @@ void check_value(const std::string& program, io::CalcMode mode, const io::CalcVa
   }
   if (parses && all_exact(*x)) {
     const io::CalcValue again = io::evaluate_calc(text, io::CalcMode::exact);
-    if (!(std::get<CalcExact>(again) == *x)) finding("exact: to_text read back is another value: " + text);
+    if (!(std::get<CalcExact>(again) == *x))
+      finding("exact: to_text read back is another value: " + text);
   }
   // ... and through the calc program of its known terms.
   const std::string printed = as_program(*x);
@@ -164,10 +170,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       v.emplace(io::evaluate_calc(program, mode));
     } catch (const io::SourceError& e) {
       if (e.position() > program.size())
-        finding(std::string(name) + ": error offset " + std::to_string(e.position()) + " beyond the program");
+        finding(std::string(name) + ": error offset " + std::to_string(e.position()) +
+                " beyond the program");
       try {
         const std::string message = io::format_calc_error(program, e);
-        if (message.empty() || message.back() != '\n') finding("format_calc_error does not end in a newline");
+        if (message.empty() || message.back() != '\n')
+          finding("format_calc_error does not end in a newline");
       } catch (const std::exception& f) {
         fuzz::unexpected_exception("format_calc_error", f);
       }
@@ -178,7 +186,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       check_value(program, mode, *v);
     } catch (const std::exception& e) {
-      fuzz::unexpected_exception((std::string(name) + ": printing and reading back the value").c_str(), e);
+      fuzz::unexpected_exception(
+          (std::string(name) + ": printing and reading back the value").c_str(), e);
     }
   }
   return 0;

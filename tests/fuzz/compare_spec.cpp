@@ -97,7 +97,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::vector<fitting::PoseConstraint> filled = fitting::with_twists(p.problem);
     if (filled.size() != p.problem.poses.size()) finding("with_twists changed the number of poses");
     for (std::size_t k = 0; k < filled.size(); ++k) {
-      if (!filled[k].twist) finding("with_twists left pose " + std::to_string(k) + " without a twist");
+      if (!filled[k].twist)
+        finding("with_twists left pose " + std::to_string(k) + " without a twist");
       if (!filled[k].twist->velocity.allFinite() || !filled[k].twist->angular_velocity.allFinite())
         finding("with_twists gave a non-finite twist at pose " + std::to_string(k));
       const auto& given = p.problem.poses[k].twist;
@@ -115,10 +116,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const Pose<double> g = experiments::body_frame_change();
     const experiments::CompareProblem q = experiments::changed_problem(p, g, Frame::kBody);
     q.body.validate();
-    const experiments::CompareProblem back = experiments::changed_problem(q, g.reverse(), Frame::kBody);
+    const experiments::CompareProblem back =
+        experiments::changed_problem(q, g.reverse(), Frame::kBody);
     if (!close(back.problem.reference_point, p.problem.reference_point))
       finding("a body-frame change and back moved the reference point");
-    if (!close(back.body.centre, p.body.centre)) finding("a body-frame change and back moved the centre");
+    if (!close(back.body.centre, p.body.centre))
+      finding("a body-frame change and back moved the centre");
     if (!((back.body.inertia - p.body.inertia).cwiseAbs().maxCoeff() <=
           1e-12 * p.body.inertia.cwiseAbs().maxCoeff()))
       finding("a body-frame change and back changed the inertia");

@@ -1,4 +1,4 @@
-// Shared pieces of the libFuzzer targets of tests/fuzz/ (README "Fuzzing"): the entry point every
+// Shared pieces of the libFuzzer targets of tests/fuzz/ (docs/fuzzing.md): the entry point every
 // target defines, and how a target reports a finding. A finding is anything the readers promise
 // not to do — an exception that is not an io::Error, a broken property (a solve that misses its
 // constraints, a non-finite sample, a round trip that changes a value): the target prints what

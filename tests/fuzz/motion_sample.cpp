@@ -33,10 +33,12 @@ using g4motion::fuzz::same_bits;
 bool finite3(const Vector3<double>& v) { return v.allFinite(); }
 
 void check_same_file(const io::MotionFile& a, const io::MotionFile& b) {
-  bool same = a.kind == b.kind && a.degree == b.degree && a.control_poses.size() == b.control_poses.size() &&
+  bool same = a.kind == b.kind && a.degree == b.degree &&
+              a.control_poses.size() == b.control_poses.size() &&
               a.knots.size() == b.knots.size() && same_bits(a.t0, b.t0) && same_bits(a.t1, b.t1);
   for (std::size_t i = 0; same && i < a.control_poses.size(); ++i)
-    for (int k = 0; k < 8; ++k) same = same && same_bits(a.control_poses[i][k], b.control_poses[i][k]);
+    for (int k = 0; k < 8; ++k)
+      same = same && same_bits(a.control_poses[i][k], b.control_poses[i][k]);
   for (std::size_t i = 0; same && i < a.knots.size(); ++i) same = same_bits(a.knots[i], b.knots[i]);
   for (int k = 0; k < 3; ++k) same = same && same_bits(a.reference_point[k], b.reference_point[k]);
   if (!same) finding("motion_file_text -> parse_motion_file_text changed the file");
@@ -46,7 +48,8 @@ void check_sample(const io::MotionSample& s, double t) {
   const std::string at = "sample at t = " + std::to_string(t) + ": ";
   if (!same_bits(s.t, t + 0.0)) finding(at + "s.t differs from t");
   if (!s.pose.is_finite()) finding(at + "non-finite pose");
-  if (!finite3(s.position) || !finite3(s.velocity) || !finite3(s.axis) || !finite3(s.angular_velocity))
+  if (!finite3(s.position) || !finite3(s.velocity) || !finite3(s.axis) ||
+      !finite3(s.angular_velocity))
     finding(at + "a non-finite vector");
   if (!(s.angle >= 0.0 && s.angle <= 2.0 * std::numbers::pi)) finding(at + "angle outside [0, 2π]");
   if (s.axis_defined) {

@@ -1,5 +1,5 @@
-// The replay main of the fuzz targets (tests/fuzz/): runs a target's LLVMFuzzerTestOneInput on every
-// file of the directories (and on the files) given as arguments — the corpus
+// The replay main of the fuzz targets (tests/fuzz/): runs a target's LLVMFuzzerTestOneInput on
+// every file of the directories (and on the files) given as arguments — the corpus
 // tests/fuzz/corpus/TARGET — so that the normal test run, built with the project's usual compiler,
 // keeps every input that ever found a bug fixed. A target reports a finding by aborting
 // (fuzz_support.hpp), which fails the test. Exit status 0 when every input ran; 1 for a missing
@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
       for (const auto& entry : fs::recursive_directory_iterator(arg, ec))
         if (entry.is_regular_file()) files.push_back(entry.path());
       if (ec) {
-        std::fprintf(stderr, "fuzz replay: cannot list %s: %s\n", arg.string().c_str(), ec.message().c_str());
+        std::fprintf(stderr, "fuzz replay: cannot list %s: %s\n", arg.string().c_str(),
+                     ec.message().c_str());
         return 1;
       }
       if (files.empty()) {
@@ -73,7 +74,8 @@ int main(int argc, char** argv) {
       ++total;
       std::printf("fuzz replay: ran 1 input from %s\n", arg.string().c_str());
     } else {
-      std::fprintf(stderr, "fuzz replay: %s is neither a directory nor a file\n", arg.string().c_str());
+      std::fprintf(stderr, "fuzz replay: %s is neither a directory nor a file\n",
+                   arg.string().c_str());
       return 1;
     }
   }

@@ -37,23 +37,25 @@ bool same_number(const std::optional<double>& a, const std::optional<double>& b)
 
 void check_row(const MethodRow& a, const MethodRow& b, std::size_t i) {
   const std::string at = "row " + std::to_string(i) + ": ";
-  if (written(a.problem) != b.problem || written(a.method) != b.method || written(a.reason) != b.reason)
+  if (written(a.problem) != b.problem || written(a.method) != b.method ||
+      written(a.reason) != b.reason)
     finding(at + "the round trip changed a text field");
   if (a.ok != b.ok) finding(at + "the round trip changed the status");
   if (!a.ok) return;
-  bool same = same_number(a.residual_position, b.residual_position) &&
-              same_number(a.residual_rotation, b.residual_rotation) &&
-              same_number(a.residual_velocity, b.residual_velocity) &&
-              same_number(a.residual_angular_velocity, b.residual_angular_velocity) &&
-              same_number(a.energy_acc, b.energy_acc) && same_number(a.energy_ratio, b.energy_ratio) &&
-              same_number(a.energy_swept, b.energy_swept) && same_number(a.max_speed, b.max_speed) &&
-              same_number(a.max_angular_speed, b.max_angular_speed) &&
-              same_number(a.path_length, b.path_length) &&
-              same_number(a.world_frame_defect, b.world_frame_defect) &&
-              same_number(a.body_frame_defect, b.body_frame_defect) &&
-              same_number(a.construct_us, b.construct_us) && same_number(a.eval_ns, b.eval_ns) &&
-              same_number(a.path_deviation, b.path_deviation) &&
-              same_number(a.energy_error, b.energy_error) && a.meets_constraints == b.meets_constraints;
+  bool same =
+      same_number(a.residual_position, b.residual_position) &&
+      same_number(a.residual_rotation, b.residual_rotation) &&
+      same_number(a.residual_velocity, b.residual_velocity) &&
+      same_number(a.residual_angular_velocity, b.residual_angular_velocity) &&
+      same_number(a.energy_acc, b.energy_acc) && same_number(a.energy_ratio, b.energy_ratio) &&
+      same_number(a.energy_swept, b.energy_swept) && same_number(a.max_speed, b.max_speed) &&
+      same_number(a.max_angular_speed, b.max_angular_speed) &&
+      same_number(a.path_length, b.path_length) &&
+      same_number(a.world_frame_defect, b.world_frame_defect) &&
+      same_number(a.body_frame_defect, b.body_frame_defect) &&
+      same_number(a.construct_us, b.construct_us) && same_number(a.eval_ns, b.eval_ns) &&
+      same_number(a.path_deviation, b.path_deviation) &&
+      same_number(a.energy_error, b.energy_error) && a.meets_constraints == b.meets_constraints;
   if (!same) finding(at + "the round trip changed a number or meets_constraints");
 }
 
@@ -65,7 +67,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     rows = experiments::parse_results_csv(fuzz::text_of(data, size), "fuzz.csv");
   } catch (const io::InputError& e) {
-    if (e.pointer().rfind("fuzz.csv:", 0) != 0) finding("an error not located at fuzz.csv:<line>: " + e.pointer());
+    if (e.pointer().rfind("fuzz.csv:", 0) != 0)
+      finding("an error not located at fuzz.csv:<line>: " + e.pointer());
     return 0;
   } catch (const std::exception& e) {
     fuzz::unexpected_exception("parse_results_csv", e);
@@ -77,7 +80,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       finding("the round trip changed the number of rows: " + std::to_string(rows.size()) + " -> " +
               std::to_string(back.size()));
     for (std::size_t i = 0; i < rows.size(); ++i) check_row(rows[i], back[i], i);
-    if (experiments::results_csv(back) != text) finding("results_csv is not a fixed point after one pass");
+    if (experiments::results_csv(back) != text)
+      finding("results_csv is not a fixed point after one pass");
   } catch (const std::exception& e) {
     fuzz::unexpected_exception("results_csv round trip", e);
   }

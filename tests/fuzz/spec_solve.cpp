@@ -47,7 +47,8 @@ std::string num(double x) {
 
 void check_same_file(const io::MotionFile& a, const io::MotionFile& b) {
   if (a.kind != b.kind || a.degree != b.degree) finding("round trip changed the kind or degree");
-  if (a.control_poses.size() != b.control_poses.size()) finding("round trip changed the number of poses");
+  if (a.control_poses.size() != b.control_poses.size())
+    finding("round trip changed the number of poses");
   for (std::size_t i = 0; i < a.control_poses.size(); ++i)
     for (int k = 0; k < 8; ++k)
       if (!same_bits(a.control_poses[i][k], b.control_poses[i][k]))
@@ -128,7 +129,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const std::exception& e) {
     fuzz::unexpected_exception("solve", e);
   }
-  if (file.kind != spec.motion) finding("solve gave a " + file.kind + " for a " + spec.motion + " spec");
+  if (file.kind != spec.motion)
+    finding("solve gave a " + file.kind + " for a " + spec.motion + " spec");
   if (!same_bits(file.t0, spec.poses.front().t) || !same_bits(file.t1, spec.poses.back().t))
     finding("the domain [" + num(file.t0) + ", " + num(file.t1) + "] is not the constraints' span");
   try {
@@ -136,7 +138,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::visit([&](const auto& m) { check_constraints(m, spec); }, motion);
     check_same_file(file, io::parse_motion_file_text(io::motion_file_text(file)));
   } catch (const std::exception& e) {
-    fuzz::unexpected_exception("the solved motion file", e);  // even an io::Error: solve's output must read back
+    // Even an io::Error is a finding: solve's output must read back.
+    fuzz::unexpected_exception("the solved motion file", e);
   }
   return 0;
 }

@@ -46,7 +46,8 @@ TEST_F(AtomicWriter, FailureLeavesTheOldContentAndNoTemporary) {
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file() ? 1 : 0;
   EXPECT_EQ(files, 0);
-  EXPECT_THROW(g4motion::io::write_file_atomically((dir_ / "no/such/dir/f").string(), "x"), IoError);
+  EXPECT_THROW(g4motion::io::write_file_atomically((dir_ / "no/such/dir/f").string(), "x"),
+               IoError);
   EXPECT_THROW(g4motion::io::read_text_file((dir_ / "missing").string()), IoError);
   std::istringstream in("all of it");
   EXPECT_EQ(g4motion::io::read_stream(in), "all of it");

@@ -25,7 +25,8 @@ std::string error_pointer(const std::string& text) {
 TEST(ParseJson, DuplicateKeysAreRefusedWhereverTheyAre) {
   EXPECT_EQ(error_pointer(R"({"a": 1, "a": 1})"), "/a");
   EXPECT_EQ(error_pointer(R"({"a": 1, "b": 2, "a": 3})"), "/a");
-  EXPECT_EQ(error_pointer(R"({"poses": [{"t": 0}, {"t": 1, "velocity": [1, 2, 3], "velocity": [0, 0, 0]}]})"),
+  EXPECT_EQ(error_pointer(
+                R"({"poses": [{"t": 0}, {"t": 1, "velocity": [1, 2, 3], "velocity": [0, 0, 0]}]})"),
             "/poses/1/velocity");
   EXPECT_EQ(error_pointer(R"({"x": {"y": {"z": [1, {"k": 1, "k": {}}]}}})"), "/x/y/z/1/k");
   // The pointer escapes the key (RFC 6901).
@@ -45,7 +46,8 @@ TEST(ParseJson, DuplicateKeyMessageNamesTheKey) {
     FAIL() << "a duplicate key was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.status(), g4motion::io::ExitStatus::invalid_input);
-    EXPECT_NE(std::string(e.what()).find("/degree: duplicate key \"degree\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/degree: duplicate key \"degree\""), std::string::npos)
+        << e.what();
   }
 }
 

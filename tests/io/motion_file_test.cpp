@@ -20,7 +20,8 @@ TEST(MotionFile, WriterRoundTripAndErrors) {
   MotionFile m;
   m.kind = "bspline";
   m.degree = 2;
-  m.control_poses = {Pose<double>(), Pose<double>::translation(V(1, 2, 3)), Pose<double>::rotation(V(1, 0, 0), 0.3),
+  m.control_poses = {Pose<double>(), Pose<double>::translation(V(1, 2, 3)),
+                     Pose<double>::rotation(V(1, 0, 0), 0.3),
                      Pose<double>(0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8)};
   m.knots = {0, 0, 0, 0.3, 2, 2, 2};
   m.t0 = 0;
@@ -42,7 +43,8 @@ TEST(MotionFile, WriterRoundTripAndErrors) {
   EXPECT_THROW(write_motion_file((dir / "nope/m.json").string(), m), IoError);
   fs::remove_all(dir);
   try {
-    parse_motion_file(json{{"motion", "bezier"}, {"degree", 1}, {"control_poses", {{1, 0, 0, 0, 0, 0, 0, 0}, {1}}}});
+    parse_motion_file(json{
+        {"motion", "bezier"}, {"degree", 1}, {"control_poses", {{1, 0, 0, 0, 0, 0, 0, 0}, {1}}}});
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.pointer(), "/control_poses/1");
@@ -53,21 +55,26 @@ TEST(MotionFile, TextSyntaxErrorsAndDomainRules) {
   using namespace g4motion::io;
   EXPECT_THROW(parse_motion_file_text("{\"motion\": "), InputError);
   try {
-    parse_motion_file_text("{\"motion\": \"bezier\", \"degree\": 1, \"control_poses\": [[1,0,0,0,0,0,0,0],[1,0,0,0,0,0,0,0]], \"domain\": [1, 1]}");
+    parse_motion_file_text(
+        "{\"motion\": \"bezier\", \"degree\": 1, \"control_poses\": "
+        "[[1,0,0,0,0,0,0,0],[1,0,0,0,0,0,0,0]], \"domain\": [1, 1]}");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.pointer(), "/domain");
     EXPECT_EQ(e.status(), ExitStatus::invalid_input);
   }
   try {
-    parse_motion_file(json{{"motion", "bezier"}, {"degree", 1}, {"control_poses", json::array()}, {"a/b", 1}});
+    parse_motion_file(
+        json{{"motion", "bezier"}, {"degree", 1}, {"control_poses", json::array()}, {"a/b", 1}});
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.pointer(), "/a~1b");  // the key escaped as RFC 6901 says
   }
-  const MotionFile m = parse_motion_file(json{{"motion", "slerp"}, {"degree", 1},
-                                              {"control_poses", {{1, 0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 1, 0, 0, 0}}},
-                                              {"domain", {2, 4}}});
+  const MotionFile m = parse_motion_file(
+      json{{"motion", "slerp"},
+           {"degree", 1},
+           {"control_poses", {{1, 0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 1, 0, 0, 0}}},
+           {"domain", {2, 4}}});
   const AnyMotion motion = make_motion(m);
   ASSERT_TRUE(std::holds_alternative<g4motion::SlerpMotion<double>>(motion));
   EXPECT_EQ(std::get<g4motion::SlerpMotion<double>>(motion).t1(), 4.0);

@@ -45,7 +45,8 @@ TEST(SampleWriter, StreamsExactlyTheWholeVectorFormats) {
   for (const long long n : {1LL, 2LL, 7LL, 6000LL}) {  // 6000: JSON and CSV cross the 1 MiB buffer
     const SampleParameters ts = SampleParameters::uniform(0.0, 2.0, n);
     std::vector<MotionSample> all;
-    for (long long i = 0; i < ts.size(); ++i) all.push_back(sample_motion(m, ts[i], Vector3<double>(0.5, -1, 2)));
+    for (long long i = 0; i < ts.size(); ++i)
+      all.push_back(sample_motion(m, ts[i], Vector3<double>(0.5, -1, 2)));
     EXPECT_EQ(streamed(SampleFormat::json, m, ts), samples_json(all).dump(2) + "\n") << n;
     EXPECT_EQ(streamed(SampleFormat::csv, m, ts), samples_csv(all)) << n;
     std::ostringstream text;
@@ -63,24 +64,27 @@ TEST(SampleWriter, StreamsExactlyTheWholeVectorFormats) {
   const Json back = Json::parse(streamed(SampleFormat::json, m, ts));
   ASSERT_EQ(back.size(), 3u);
   EXPECT_EQ(back[1]["t"].get<double>(), 0.3);
-  EXPECT_EQ(back[1]["pose"][4].get<double>(), sample_motion(m, 0.3, Vector3<double>(0.5, -1, 2)).pose[4]);
+  EXPECT_EQ(back[1]["pose"][4].get<double>(),
+            sample_motion(m, 0.3, Vector3<double>(0.5, -1, 2)).pose[4]);
 }
 
 TEST(SampleWriter, CsvRowsAreFullPrecisionShortestNumbers) {
   // Each field as fmt's run-time "{}" prints it (the shortest text that reads back as the same
   // double), against the writer's compiled formatting; extreme magnitudes included.
-  MotionSample s{0.1, Pose<double>(1e-300, -2.5e300, 1.0 / 3.0, -0.0 + 0.0, 123456789.0, 5e-324, 1e16, -7.25),
-                 Vector3<double>(1e21, -1e-7, 0.5), Vector3<double>(2, 3, 4), Vector3<double>(0, 0, 1),
-                 Vector3<double>(-1.7976931348623157e308, 2.2250738585072014e-308, 9.999999999999999e22),
-                 3.141592653589793, false,
-                 // The longest numbers fmt prints (24 characters: sign, 17 digits, point, e-308)
-                 // in the last fields: the row's stack buffer, sized by the number of fields,
-                 // holds them.
-                 Vector3<double>(-2.2250738585072014e-308, -1.2345678901234567e-300, 4.9406564584124654e-324),
-                 Vector3<double>(-1.7976931348623157e308, -2.2250738585072019e-308, -1.0000000000000002e-300)};
+  MotionSample s{
+      0.1, Pose<double>(1e-300, -2.5e300, 1.0 / 3.0, -0.0 + 0.0, 123456789.0, 5e-324, 1e16, -7.25),
+      Vector3<double>(1e21, -1e-7, 0.5), Vector3<double>(2, 3, 4), Vector3<double>(0, 0, 1),
+      Vector3<double>(-1.7976931348623157e308, 2.2250738585072014e-308, 9.999999999999999e22),
+      3.141592653589793, false,
+      // The longest numbers fmt prints (24 characters: sign, 17 digits, point, e-308)
+      // in the last fields: the row's stack buffer, sized by the number of fields,
+      // holds them.
+      Vector3<double>(-2.2250738585072014e-308, -1.2345678901234567e-300, 4.9406564584124654e-324),
+      Vector3<double>(-1.7976931348623157e308, -2.2250738585072019e-308, -1.0000000000000002e-300)};
   std::string expected = fmt::format("{}", s.t);
   for (int i = 0; i < 8; ++i) expected += fmt::format(",{}", s.pose[i]);
-  for (const auto* v : {&s.position, &s.velocity, &s.axis}) expected += fmt::format(",{},{},{}", v->x(), v->y(), v->z());
+  for (const auto* v : {&s.position, &s.velocity, &s.axis})
+    expected += fmt::format(",{},{},{}", v->x(), v->y(), v->z());
   expected += fmt::format(",0,{}", s.angle);
   for (const auto* v : {&s.angular_velocity, &s.acceleration, &s.angular_acceleration})
     expected += fmt::format(",{},{},{}", v->x(), v->y(), v->z());
@@ -94,7 +98,8 @@ TEST(SampleWriter, CsvRowsAreFullPrecisionShortestNumbers) {
   while (std::getline(row, field, ',')) back.push_back(std::strtod(field.c_str(), nullptr));
   const std::string header = csv.substr(0, csv.find('\n'));
   ASSERT_EQ(back.size(), 29u);
-  EXPECT_EQ(static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1, back.size());
+  EXPECT_EQ(static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1,
+            back.size());
   EXPECT_EQ(back[2], -2.5e300);
   EXPECT_EQ(back[3], 1.0 / 3.0);
   EXPECT_EQ(back[6], 5e-324);
@@ -116,7 +121,8 @@ TEST(SampleMotion, AccelerationsAreTheExactKinematics) {
     const Kinematics<double> k = kinematics(bezier, t, point);
     EXPECT_EQ(s.acceleration, k.acceleration) << t;
     EXPECT_EQ(s.angular_acceleration, k.angular_acceleration_world) << t;
-    EXPECT_GT((k.angular_acceleration_world - k.angular_acceleration_body).norm(), 1e-6) << t;  // not the body one
+    EXPECT_GT((k.angular_acceleration_world - k.angular_acceleration_body).norm(), 1e-6)
+        << t;  // not the body one
     const Json j = sample_json(s);
     for (int i = 0; i < 3; ++i) {
       EXPECT_EQ(j["acceleration"][i].get<double>(), s.acceleration[i]);
@@ -124,9 +130,10 @@ TEST(SampleMotion, AccelerationsAreTheExactKinematics) {
     }
     std::ostringstream text;
     write_samples_text(text, {s});
-    EXPECT_NE(text.str().find(fmt::format("\n  acceleration     ({:.9g}, {:.9g}, {:.9g})\n", s.acceleration.x(),
-                                          s.acceleration.y(), s.acceleration.z())),
-              std::string::npos)
+    EXPECT_NE(
+        text.str().find(fmt::format("\n  acceleration     ({:.9g}, {:.9g}, {:.9g})\n",
+                                    s.acceleration.x(), s.acceleration.y(), s.acceleration.z())),
+        std::string::npos)
         << text.str();
     EXPECT_NE(text.str().find(fmt::format("\n  angular_acceleration ({:.9g}, {:.9g}, {:.9g})\n",
                                           s.angular_acceleration.x(), s.angular_acceleration.y(),
@@ -139,12 +146,14 @@ TEST(SampleMotion, AccelerationsAreTheExactKinematics) {
 TEST(SampleMotion, AnAccelerationBeyondDoubleIsAnError) {
   // A quadratic over a domain of 1e-200: S' ~ 1e200 (finite), S'' ~ 1e400 (not). Position and
   // velocity are finite; the acceleration is not, and the sample says so as for the others.
-  const AnyMotion m = BezierMotion<double>({Pose<double>(1, 0, 0, 0, 0, 0, 0, 0), Pose<double>(1, 1, 0, 0, 0, 0, 0, 0),
-                                            Pose<double>(1, 0, 0, 0, 0, 0, 0, 0)},
-                                           0.0, 1e-200);
+  const AnyMotion m = BezierMotion<double>(
+      {Pose<double>(1, 0, 0, 0, 0, 0, 0, 0), Pose<double>(1, 1, 0, 0, 0, 0, 0, 0),
+       Pose<double>(1, 0, 0, 0, 0, 0, 0, 0)},
+      0.0, 1e-200);
   const auto& bezier = std::get<BezierMotion<double>>(m);
   const Kinematics<double> k = kinematics(bezier, 0.0, Vector3<double>(Vector3<double>::Zero()));
-  ASSERT_TRUE(k.position.allFinite() && k.velocity.allFinite() && k.angular_velocity_world.allFinite());
+  ASSERT_TRUE(k.position.allFinite() && k.velocity.allFinite() &&
+              k.angular_velocity_world.allFinite());
   ASSERT_FALSE(k.acceleration.allFinite() && k.angular_acceleration_world.allFinite());
   try {
     (void)sample_motion(m, 0.0, Vector3<double>::Zero());
@@ -165,7 +174,8 @@ TEST(SampleParameters, UniformIsComputedOneAtATime) {
 }
 
 TEST(AtomicFile, WholeOrNothing) {
-  const fs::path dir = fs::temp_directory_path() / ("g4motion_atomic_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("g4motion_atomic_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string path = (dir / "out.csv").string();
   write_file_atomically(path, "old\n");
@@ -177,8 +187,8 @@ TEST(AtomicFile, WholeOrNothing) {
   EXPECT_EQ(read_text_file(path), "old\n");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
   // A sample that fails half way (the norm vanishes at t = 1/2) leaves the old content.
-  const AnyMotion degenerate =
-      BezierMotion<double>({Pose<double>(1, 0, 0, 0, 0, 0, 0, 0), Pose<double>(-1, 0, 0, 0, 0, 0, 0, 0)}, 0.0, 1.0);
+  const AnyMotion degenerate = BezierMotion<double>(
+      {Pose<double>(1, 0, 0, 0, 0, 0, 0, 0), Pose<double>(-1, 0, 0, 0, 0, 0, 0, 0)}, 0.0, 1.0);
   EXPECT_THROW(
       {
         AtomicFile f(path);
@@ -189,7 +199,9 @@ TEST(AtomicFile, WholeOrNothing) {
       Error);
   EXPECT_EQ(read_text_file(path), "old\n");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
-  EXPECT_THROW(check_samples(degenerate, SampleParameters::uniform(0, 1, 3), Vector3<double>::Zero()), Error);
+  EXPECT_THROW(
+      check_samples(degenerate, SampleParameters::uniform(0, 1, 3), Vector3<double>::Zero()),
+      Error);
   {
     AtomicFile f(path);
     f.stream() << "new\n";

@@ -45,7 +45,8 @@ TEST(Spec, FieldsAreConvertedAsDocumented) {
   EXPECT_EQ(s.poses[1].t, 2.0);
   EXPECT_FALSE(s.poses[0].twist.has_value());
   // Degrees become radians and the axis is normalized: 90° about x.
-  const Pose<double> expected = Pose<double>::from_position_axis_angle(V(1, 2, 3), V(1, 0, 0), std::numbers::pi / 2);
+  const Pose<double> expected =
+      Pose<double>::from_position_axis_angle(V(1, 2, 3), V(1, 0, 0), std::numbers::pi / 2);
   for (int k = 0; k < 8; ++k) EXPECT_NEAR(s.poses[1].pose[k], expected[k], 1e-15) << k;
 }
 
@@ -106,9 +107,11 @@ TEST(Spec, ErrorsNameTheFieldAndCarryTheirStatus) {
 Json with_accelerations() {
   return Json::parse(R"({"poses": [
     {"t": 0, "position": [0, 0, 0], "axis": [0, 0, 1], "angle": 0, "velocity": [1, 1, 1],
-     "angular_velocity": [1, 2, 3], "acceleration": [0.5, -1, 2], "angular_acceleration": [0.3, 0.2, -0.1]},
-    {"t": 1, "position": [8, 10, 12], "axis": [1, 2, 3], "angle": 1.9591272264231663, "velocity": [1, 5, 3],
-     "angular_velocity": [2, 1, 1], "acceleration": [-1, 0, 1], "angular_acceleration": [0, 0.5, 0.25]}]})");
+     "angular_velocity": [1, 2, 3], "acceleration": [0.5, -1, 2],
+     "angular_acceleration": [0.3, 0.2, -0.1]},
+    {"t": 1, "position": [8, 10, 12], "axis": [1, 2, 3], "angle": 1.9591272264231663,
+     "velocity": [1, 5, 3], "angular_velocity": [2, 1, 1], "acceleration": [-1, 0, 1],
+     "angular_acceleration": [0, 0.5, 0.25]}]})");
 }
 
 // The InputError parse_spec throws for `j`: "pointer: message", or "(no error)".
@@ -122,12 +125,15 @@ std::string parse_error(const Json& j) {
   return "(no error)";
 }
 
-bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+bool starts_with(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
 
 TEST(Spec, AccelerationsAreReadWithTheirVelocities) {
   Json j = with_accelerations();
-  j["poses"].insert(j["poses"].begin() + 1,
-                    Json::parse(R"({"t": 0.5, "position": [1, 2, 3], "axis": [0, 1, 0], "angle": 0.5})"));
+  j["poses"].insert(
+      j["poses"].begin() + 1,
+      Json::parse(R"({"t": 0.5, "position": [1, 2, 3], "axis": [0, 1, 0], "angle": 0.5})"));
   const g4motion::io::SolveSpec s = g4motion::io::parse_spec(j);
   ASSERT_EQ(s.poses.size(), 3u);
   ASSERT_TRUE(s.poses[0].rate.has_value());
@@ -151,7 +157,8 @@ TEST(Spec, AccelerationsComeTogetherOnlyWithVelocitiesAndFinite) {
   // One without the other: the error is at the missing one.
   Json j = with_accelerations();
   j["poses"][0].erase("angular_acceleration");
-  EXPECT_TRUE(starts_with(parse_error(j), "/poses/0/angular_acceleration: missing")) << parse_error(j);
+  EXPECT_TRUE(starts_with(parse_error(j), "/poses/0/angular_acceleration: missing"))
+      << parse_error(j);
   j = with_accelerations();
   j["poses"][1].erase("acceleration");
   EXPECT_TRUE(starts_with(parse_error(j), "/poses/1/acceleration: missing")) << parse_error(j);
@@ -165,14 +172,17 @@ TEST(Spec, AccelerationsComeTogetherOnlyWithVelocitiesAndFinite) {
   // Not finite, or not a 3-vector: at the component.
   j = with_accelerations();
   j["poses"][0]["angular_acceleration"][2] = std::nan("");
-  EXPECT_TRUE(starts_with(parse_error(j), "/poses/0/angular_acceleration/2: expected a finite number"))
+  EXPECT_TRUE(
+      starts_with(parse_error(j), "/poses/0/angular_acceleration/2: expected a finite number"))
       << parse_error(j);
   j = with_accelerations();
   j["poses"][1]["acceleration"][0] = INFINITY;
-  EXPECT_TRUE(starts_with(parse_error(j), "/poses/1/acceleration/0: expected a finite number")) << parse_error(j);
+  EXPECT_TRUE(starts_with(parse_error(j), "/poses/1/acceleration/0: expected a finite number"))
+      << parse_error(j);
   j = with_accelerations();
   j["poses"][1]["acceleration"] = {1, 2};
-  EXPECT_TRUE(starts_with(parse_error(j), "/poses/1/acceleration: expected an array of 3 numbers")) << parse_error(j);
+  EXPECT_TRUE(starts_with(parse_error(j), "/poses/1/acceleration: expected an array of 3 numbers"))
+      << parse_error(j);
   // From text, a number beyond double is refused by the reader at its pointer.
   std::string text = with_accelerations().dump();
   text.replace(text.find("0.3"), 3, "1e999");
@@ -203,7 +213,9 @@ TEST(Spec, EndAccelerationsAreMetAndCountInTheDegree) {
   for (const std::size_t i : {std::size_t{0}, std::size_t{1}}) {
     const auto& c = spec.poses[i];
     const auto k = g4motion::kinematics(motion, c.t, spec.reference_point);
-    EXPECT_LE((k.position - c.pose.transform_point(spec.reference_point)).norm(), 1e-12 * (1 + k.position.norm())) << i;
+    EXPECT_LE((k.position - c.pose.transform_point(spec.reference_point)).norm(),
+              1e-12 * (1 + k.position.norm()))
+        << i;
     EXPECT_LE(relative(k.velocity, c.twist->velocity), 1e-12) << i;
     EXPECT_LE(relative(k.angular_velocity_world, c.twist->angular_velocity), 1e-12) << i;
     EXPECT_LE(relative(k.acceleration, c.rate->acceleration), 1e-9) << i;
@@ -224,8 +236,8 @@ TEST(Spec, EndAccelerationsAreMetAndCountInTheDegree) {
 }
 
 TEST(Spec, AnInfeasibleAccelerationIsUnmetAtItsPose) {
-  // An end angular acceleration far beyond what degree 5 can turn (|B_r| >= 1, end_construction.hpp):
-  // status 3 at the pose's angular_acceleration, with a degree that works.
+  // An end angular acceleration far beyond what degree 5 can turn (|B_r| >= 1,
+  // end_construction.hpp): status 3 at the pose's angular_acceleration, with a degree that works.
   Json j = with_accelerations();
   j["degree"] = 5;
   j["poses"][1]["angular_acceleration"] = {300, 0, 0};
@@ -260,7 +272,8 @@ TEST(Json, ParseErrorsAreLocatedByPointer) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.pointer(), "");
-    EXPECT_NE(std::string(e.what()).find("(document): malformed JSON"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(document): malformed JSON"), std::string::npos)
+        << e.what();
   }
   std::string deep;
   for (int i = 0; i <= g4motion::io::kMaxJsonDepth; ++i) deep += "[";

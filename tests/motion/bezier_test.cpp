@@ -49,7 +49,8 @@ TEST(BezierMotion, BernsteinEqualsDeCasteljauEqualsExplicitSum) {
     }
   }
   EXPECT_LT(worst, 1e-12);
-  std::cout << "[ bezier ] max relative |Bernstein − de Casteljau/explicit| for n = 1..16: " << worst << "\n";
+  std::cout << "[ bezier ] max relative |Bernstein − de Casteljau/explicit| for n = 1..16: "
+            << worst << "\n";
 }
 
 TEST(BezierMotion, InterpolatesEndPosesAndHandExample) {
@@ -74,7 +75,8 @@ TEST(BezierMotion, CubicHodographClosedForm) {
   const BezierMotion<double> m(s);
   for (double u : {0.0, 0.2, 0.5, 0.9, 1.0}) {
     const double v = 1 - u;
-    const P d1 = ((s[1] - s[0]) * (v * v) + (s[2] - s[1]) * (2 * u * v) + (s[3] - s[2]) * (u * u)) * 3.0;
+    const P d1 =
+        ((s[1] - s[0]) * (v * v) + (s[2] - s[1]) * (2 * u * v) + (s[3] - s[2]) * (u * u)) * 3.0;
     const P d2 = ((s[2] - s[1] * 2.0 + s[0]) * v + (s[3] - s[2] * 2.0 + s[1]) * u) * 6.0;
     const P d3 = (s[3] - s[2] * 3.0 + s[1] * 3.0 - s[0]) * 6.0;
     EXPECT_LT(max_abs_diff(m.derivative(u, 1), d1), 1e-12);
@@ -127,8 +129,8 @@ TEST(BezierMotion, FiniteDifferencesConvergeWithTheExpectedOrder) {
     EXPECT_NEAR(f3, 4.0, 0.3);
     EXPECT_NEAR(b3, 4.0, 0.3);
     if (t == 1.0)
-      std::cout << "[ bezier ] FD error ratios (h=0.01 → 0.005): forward " << fwd << ", backward " << bwd
-                << ", central " << cen << ", 3-pt fwd " << f3 << ", 3-pt bwd " << b3 << "\n";
+      std::cout << "[ bezier ] FD error ratios (h=0.01 → 0.005): forward " << fwd << ", backward "
+                << bwd << ", central " << cen << ", 3-pt fwd " << f3 << ", 3-pt bwd " << b3 << "\n";
     // Second derivative by the central second difference, O(h²).
     const P exact2 = m.derivative(t, 2);
     const double e1 = max_abs_diff(second_difference(f, t, 1e-2), exact2);
@@ -214,7 +216,8 @@ TEST(BezierMotion, ErrorPaths) {
     BezierMotion<double> m(std::vector<P>(kMaxDegree + 2));
     FAIL() << "degree 33 accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("maximum supported degree 32"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("maximum supported degree 32"), std::string::npos)
+        << e.what();
   }
   const BezierMotion<double> m({P(), P()});
   EXPECT_THROW(m.derivative(0.5, -1), std::invalid_argument);

@@ -25,7 +25,8 @@ TEST(BSpline, FindSpan) {
   EXPECT_EQ(find_span(2, k, 3.0), 4);   // right end: last non-empty span
   EXPECT_EQ(find_span(2, k, 7.0), 4);
   EXPECT_EQ(find_span(2, k, -1.0), 2);
-  const std::vector<double> u{0, 1, 2, 3, 4, 5, 6, 7};  // unclamped, degree 3, 4 poses: domain [3,4]
+  const std::vector<double> u{0, 1, 2, 3,
+                              4, 5, 6, 7};  // unclamped, degree 3, 4 poses: domain [3,4]
   EXPECT_EQ(find_span(3, u, 3.0), 3);
   EXPECT_EQ(find_span(3, u, 3.99), 3);
   EXPECT_EQ(find_span(3, u, 4.0), 3);
@@ -48,12 +49,14 @@ TEST(BSpline, BasisAndDerivativesHandValues) {
   double out4[12];
   bspline_basis(2, std::span<const double>(U), span, 2.5, 3, std::span<double>(out4, 12));
   for (int j = 0; j < 3; ++j) EXPECT_EQ(out4[9 + j], 0.0);
-  EXPECT_THROW(bspline_basis(2, std::span<const double>(U), span, 2.5, 3, std::span<double>(out, 9)),
-               std::invalid_argument);
+  EXPECT_THROW(
+      bspline_basis(2, std::span<const double>(U), span, 2.5, 3, std::span<double>(out, 9)),
+      std::invalid_argument);
 }
 
 TEST(BSpline, PartitionOfUnityDerivativesSumToZero) {
-  const std::vector<double> U{0, 0.5, 1, 1, 2, 3.5, 4, 5, 6.2, 7, 8};  // unclamped degree 3, 7 poses
+  const std::vector<double> U{0, 0.5, 1,   1, 2, 3.5,
+                              4, 5,   6.2, 7, 8};  // unclamped degree 3, 7 poses
   for (double u = 3.0; u <= 6.2; u += 0.13) {
     const int s = find_span(3, U, u);
     double b[16];
@@ -108,19 +111,25 @@ TEST(BSplineMotion, DeBoorEqualsBasisSumAndDerivativesBundle) {
 
 TEST(BSplineMotion, DerivativesAgainstFiniteDifferencesWithOrder) {
   test::Rng rng(13);
-  const auto m = BSplineMotion<double>::clamped_uniform(test::random_poses(rng, 8, true), 3, 0.0, 2.0);
+  const auto m =
+      BSplineMotion<double>::clamped_uniform(test::random_poses(rng, 8, true), 3, 0.0, 2.0);
   const auto f = [&](double t) { return m.evaluate(t); };
   for (double t : {0.1, 0.63, 1.1, 1.9}) {  // away from the knots 0.4, 0.8, 1.2, 1.6
     const P exact = m.derivative(t, 1);
-    const double e1 = max_abs_diff(finite_difference(f, t, 1e-2, FiniteDifference::kCentral), exact);
-    const double e2 = max_abs_diff(finite_difference(f, t, 5e-3, FiniteDifference::kCentral), exact);
+    const double e1 =
+        max_abs_diff(finite_difference(f, t, 1e-2, FiniteDifference::kCentral), exact);
+    const double e2 =
+        max_abs_diff(finite_difference(f, t, 5e-3, FiniteDifference::kCentral), exact);
     EXPECT_NEAR(e1 / e2, 4.0, 0.2) << t;
-    const double f1 = max_abs_diff(finite_difference(f, t, 1e-2, FiniteDifference::kForward), exact);
-    const double f2 = max_abs_diff(finite_difference(f, t, 5e-3, FiniteDifference::kForward), exact);
+    const double f1 =
+        max_abs_diff(finite_difference(f, t, 1e-2, FiniteDifference::kForward), exact);
+    const double f2 =
+        max_abs_diff(finite_difference(f, t, 5e-3, FiniteDifference::kForward), exact);
     EXPECT_NEAR(f1 / f2, 2.0, 0.1) << t;
     EXPECT_LT(e2, 1e-3 * std::max(1.0, max_abs(exact)));
     const P exact2 = m.derivative(t, 2);
-    EXPECT_LT(max_abs_diff(second_difference(f, t, 1e-3), exact2), 1e-4 * std::max(1.0, max_abs(exact2)));
+    EXPECT_LT(max_abs_diff(second_difference(f, t, 1e-3), exact2),
+              1e-4 * std::max(1.0, max_abs(exact2)));
   }
 }
 
@@ -144,8 +153,9 @@ TEST(BSplineMotion, BezierExtraction) {
   test::Rng rng(15);
   for (bool clamped : {true, false}) {
     const auto s = test::random_poses(rng, 7, true);
-    const std::vector<double> U = clamped ? std::vector<double>{0, 0, 0, 0, 1, 1.5, 3, 4, 4, 4, 4}
-                                          : std::vector<double>{0, 0.5, 1, 1, 2, 3.5, 4, 5, 6.2, 7, 8};
+    const std::vector<double> U = clamped
+                                      ? std::vector<double>{0, 0, 0, 0, 1, 1.5, 3, 4, 4, 4, 4}
+                                      : std::vector<double>{0, 0.5, 1, 1, 2, 3.5, 4, 5, 6.2, 7, 8};
     const BSplineMotion<double> m(s, U, 3);
     const auto segs = m.to_bezier_segments();
     EXPECT_EQ(segs.size(), 4u);
@@ -166,14 +176,21 @@ TEST(BSplineMotion, BezierExtraction) {
 
 TEST(BSplineMotion, ErrorPaths) {
   const std::vector<P> s(4);
-  EXPECT_THROW(BSplineMotion<double>(s, {0, 0, 0, 1, 1, 1}, 2), std::invalid_argument);     // 6 knots, need 7
-  EXPECT_THROW(BSplineMotion<double>(s, {0, 0, 0, 1, 0.5, 1, 1}, 2), std::invalid_argument);  // decreasing
-  EXPECT_THROW(BSplineMotion<double>(s, {0, 0, 0, 0, 1, 1, 1}, 2), std::invalid_argument);    // multiplicity 4
-  EXPECT_THROW(BSplineMotion<double>(s, {0, 0, 1, 1, 1, 2, 2}, 2), std::invalid_argument);    // interior 3
-  EXPECT_THROW(BSplineMotion<double>(s, {0, 0, 0, 0, 0, 0, 0}, 2), std::invalid_argument);    // empty domain
-  EXPECT_THROW(BSplineMotion<double>(s, {0, 1, 2, 3, 4, 5, 6, 7, 8}, 4), std::invalid_argument);  // too few poses
+  EXPECT_THROW(BSplineMotion<double>(s, {0, 0, 0, 1, 1, 1}, 2),
+               std::invalid_argument);  // 6 knots, need 7
+  EXPECT_THROW(BSplineMotion<double>(s, {0, 0, 0, 1, 0.5, 1, 1}, 2),
+               std::invalid_argument);  // decreasing
+  EXPECT_THROW(BSplineMotion<double>(s, {0, 0, 0, 0, 1, 1, 1}, 2),
+               std::invalid_argument);  // multiplicity 4
+  EXPECT_THROW(BSplineMotion<double>(s, {0, 0, 1, 1, 1, 2, 2}, 2),
+               std::invalid_argument);  // interior 3
+  EXPECT_THROW(BSplineMotion<double>(s, {0, 0, 0, 0, 0, 0, 0}, 2),
+               std::invalid_argument);  // empty domain
+  EXPECT_THROW(BSplineMotion<double>(s, {0, 1, 2, 3, 4, 5, 6, 7, 8}, 4),
+               std::invalid_argument);  // too few poses
   EXPECT_THROW(BSplineMotion<double>(s, {0, 1, 2, 3, 4}, 0), std::invalid_argument);
-  EXPECT_THROW(BSplineMotion<double>(s, {0, 0, 0, std::nan(""), 1, 1, 1}, 2), std::invalid_argument);
+  EXPECT_THROW(BSplineMotion<double>(s, {0, 0, 0, std::nan(""), 1, 1, 1}, 2),
+               std::invalid_argument);
   EXPECT_NO_THROW(BSplineMotion<double>(s, {0, 0, 0, 0.5, 1, 1, 1}, 2));
 }
 

@@ -1,10 +1,10 @@
-// Method 8 of the comparison (issue 8): dual-quaternion linear blending of the control poses with
-// Bernstein weights, normalized as Kavan et al. do (divide by |q_real|, read the translation from the
-// vector part of 2·dual·real*), is the same rigid motion as the G4 Bézier motion on the same control
-// poses — the even subalgebra of G4 is the dual quaternions, and the additive Bézier combination
-// (eqs. (5)–(6)) is linear in the coefficients. The dual quaternions here are built independently from
-// each pose's rotation matrix and translation (only the sign of each real part is taken from the pose,
-// as blending needs consistent signs).
+// Dual-quaternion linear blending is not a separate comparison method: blending the control poses
+// with Bernstein weights, normalized as Kavan et al. do (divide by |q_real|, read the translation
+// from the vector part of 2·dual·real*), is the same rigid motion as the G4 Bézier motion on the
+// same control poses — the even subalgebra of G4 is the dual quaternions, and the additive Bézier
+// combination (eqs. (5)–(6)) is linear in the coefficients. The dual quaternions here are built
+// independently from each pose's rotation matrix and translation (only the sign of each real part
+// is taken from the pose, as blending needs consistent signs).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,7 +27,9 @@ struct Dq {
 };
 
 Q scaled(const Q& q, double s) { return Q(q.w() * s, q.x() * s, q.y() * s, q.z() * s); }
-Q sum(const Q& a, const Q& b) { return Q(a.w() + b.w(), a.x() + b.x(), a.y() + b.y(), a.z() + b.z()); }
+Q sum(const Q& a, const Q& b) {
+  return Q(a.w() + b.w(), a.x() + b.x(), a.y() + b.y(), a.z() + b.z());
+}
 
 Dq dual_quaternion_of(const Pose<double>& pose) {
   Q r(pose.rotation_matrix());
@@ -86,7 +88,8 @@ TEST(DualQuaternionBlend, DiffersFromTheBlendWithoutTheDualPart) {
   for (int k = 1; k < 10; ++k) {
     const double u = k / 10.0;
     V t = V::Zero();
-    for (int i = 0; i < 4; ++i) t += g4motion::bernstein(3, i, u) * poses[static_cast<std::size_t>(i)].translation_part();
+    for (int i = 0; i < 4; ++i)
+      t += g4motion::bernstein(3, i, u) * poses[static_cast<std::size_t>(i)].translation_part();
     differs = std::max(differs, (bezier.evaluate(u).translation_part() - t).norm());
   }
   EXPECT_GT(differs, 1e-3);

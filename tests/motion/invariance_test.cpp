@@ -29,21 +29,29 @@ void check(const Motion& m, test::Rng& rng, const char* name) {
     const V x(0.4, 1.0, -0.6);
     for (double u : {0.2, 0.7}) {
       const double t = m.t0() + u * (m.t1() - m.t0());
-      EXPECT_LT((w.evaluate(t).transform_point(x) - g.transform_point(m.evaluate(t).transform_point(x))).norm(), 1e-10);
-      EXPECT_LT((b.evaluate(t).transform_point(x) - m.evaluate(t).transform_point(g.transform_point(x))).norm(), 1e-10);
+      EXPECT_LT(
+          (w.evaluate(t).transform_point(x) - g.transform_point(m.evaluate(t).transform_point(x)))
+              .norm(),
+          1e-10);
+      EXPECT_LT(
+          (b.evaluate(t).transform_point(x) - m.evaluate(t).transform_point(g.transform_point(x)))
+              .norm(),
+          1e-10);
     }
   }
   EXPECT_LT(worst_world, 1e-11) << name;
   EXPECT_LT(worst_body, 1e-11) << name;
-  std::cout << "[ invariance ] " << name << ": max coefficient defect world " << worst_world << ", body "
-            << worst_body << "\n";
+  std::cout << "[ invariance ] " << name << ": max coefficient defect world " << worst_world
+            << ", body " << worst_body << "\n";
 }
 
 TEST(Invariance, BezierBSplineSlerp) {
   test::Rng rng(51);
   check(BezierMotion<double>(test::random_poses(rng, 5, true)), rng, "bezier n4");
-  check(BSplineMotion<double>::clamped_uniform(test::random_poses(rng, 7, true), 3, 0.0, 2.0), rng, "bspline d3");
-  check(BSplineMotion<double>(test::random_poses(rng, 5), {0, 1, 2, 3, 4, 5, 6, 7, 8}, 3), rng, "bspline d3 unclamped");
+  check(BSplineMotion<double>::clamped_uniform(test::random_poses(rng, 7, true), 3, 0.0, 2.0), rng,
+        "bspline d3");
+  check(BSplineMotion<double>(test::random_poses(rng, 5), {0, 1, 2, 3, 4, 5, 6, 7, 8}, 3), rng,
+        "bspline d3 unclamped");
   check(SlerpMotion<double>(test::random_poses(rng, 5)), rng, "slerp n4");
 }
 

@@ -49,8 +49,10 @@ TEST(PiecewiseMotion, BreakpointsBelongToTheSegmentOnTheirRightAndT1ToTheLast) {
     const SlerpMotion<double>& s = m.segment(k);
     EXPECT_EQ(m.evaluate(t), s.evaluate(t)) << t;
     EXPECT_EQ(m(t), s.evaluate(t)) << t;
-    for (int order = 0; order <= 3; ++order) EXPECT_EQ(m.derivative(t, order), s.derivative(t, order)) << t;
-    const PoseDerivatives<double> d = m.evaluate_with_derivatives(t), e = s.evaluate_with_derivatives(t);
+    for (int order = 0; order <= 3; ++order)
+      EXPECT_EQ(m.derivative(t, order), s.derivative(t, order)) << t;
+    const PoseDerivatives<double> d = m.evaluate_with_derivatives(t),
+                                  e = s.evaluate_with_derivatives(t);
     EXPECT_EQ(d.pose, e.pose);
     EXPECT_EQ(d.first, e.first);
     EXPECT_EQ(d.second, e.second);
@@ -116,11 +118,18 @@ TEST(PiecewiseMotion, ConstructionChecksTheSegmentsAndThePolygonSplit) {
   EXPECT_NO_THROW(PS({make_slerp(q, 0, 1), make_slerp(q, 1, 2)}));
   const std::vector<P> seven = test::random_poses(rng, 7);
   // 7 = 2·3 + 1 = 3·2 + 1 = 6·1 + 1 poses; not 4·d + 1.
-  EXPECT_EQ(piecewise_from_control_poses(seven, std::vector<double>{0, 1, 2}, make_slerp).segment(0).degree(), 3);
-  EXPECT_EQ(piecewise_from_control_poses(seven, std::vector<double>{0, 1, 2, 3}, make_slerp).segment(2).degree(), 2);
+  EXPECT_EQ(piecewise_from_control_poses(seven, std::vector<double>{0, 1, 2}, make_slerp)
+                .segment(0)
+                .degree(),
+            3);
+  EXPECT_EQ(piecewise_from_control_poses(seven, std::vector<double>{0, 1, 2, 3}, make_slerp)
+                .segment(2)
+                .degree(),
+            2);
   EXPECT_THROW(piecewise_from_control_poses(seven, std::vector<double>{0, 1, 2, 3, 4}, make_slerp),
                std::invalid_argument);
-  EXPECT_THROW(piecewise_from_control_poses(seven, std::vector<double>{0}, make_slerp), std::invalid_argument);
+  EXPECT_THROW(piecewise_from_control_poses(seven, std::vector<double>{0}, make_slerp),
+               std::invalid_argument);
   // A breakpoint list that is not increasing is refused by the segments themselves.
   EXPECT_THROW(piecewise_from_control_poses(seven, std::vector<double>{0, 2, 1}, make_slerp),
                std::invalid_argument);

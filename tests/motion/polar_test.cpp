@@ -91,19 +91,24 @@ TEST(PolarDecomposition, RatesAgreeWithCentralDifferences) {
                         random_matrix(rng, 1.0), random_matrix(rng, 0.5)};
     const double t = 0.3, h = 1e-5;
     const PolarDecomposition pd = polar_decomposition(c.at(t), c.rate(t), c.acceleration(), 2);
-    const auto rot = [&](double s) { return polar_decomposition(c.at(s), M3::Zero(), M3::Zero(), 0).rotation; };
+    const auto rot = [&](double s) {
+      return polar_decomposition(c.at(s), M3::Zero(), M3::Zero(), 0).rotation;
+    };
     const M3 dr = (rot(t + h) - rot(t - h)) / (2 * h);
     const double e1 = max_abs3(dr - pd.rotation * pd.w) / (1 + max_abs3(dr));
     EXPECT_LT(e1, 1e-7) << trial;
     EXPECT_TRUE(pd.w == skew_matrix(pd.omega_body));
-    const auto omega = [&](double s) { return polar_decomposition(c.at(s), c.rate(s), M3::Zero(), 1).omega_body; };
+    const auto omega = [&](double s) {
+      return polar_decomposition(c.at(s), c.rate(s), M3::Zero(), 1).omega_body;
+    };
     const V3 dw = (omega(t + h) - omega(t - h)) / (2 * h);
     const double e2 = (dw - pd.omega_body_rate).norm() / (1 + dw.norm());
     EXPECT_LT(e2, 1e-6) << trial;
     worst1 = std::max(worst1, e1);
     worst2 = std::max(worst2, e2);
   }
-  std::cout << "[ polar ] worst relative |R′ − FD| " << worst1 << ", |ω_b′ − FD| " << worst2 << "\n";
+  std::cout << "[ polar ] worst relative |R′ − FD| " << worst1 << ", |ω_b′ − FD| " << worst2
+            << "\n";
 }
 
 TEST(PolarDecomposition, FramePoseDerivativesAreThoseOfThePose) {
@@ -113,7 +118,8 @@ TEST(PolarDecomposition, FramePoseDerivativesAreThoseOfThePose) {
   for (int trial = 0; trial < 50; ++trial) {
     const P s0 = test::random_pose(rng);
     const V3 a = test::random_vector(rng, 1.0), b = test::random_vector(rng, 0.5);
-    const V3 p0 = test::random_vector(rng, 3.0), p1 = test::random_vector(rng, 2.0), p2 = test::random_vector(rng, 1.0);
+    const V3 p0 = test::random_vector(rng, 3.0), p1 = test::random_vector(rng, 2.0),
+             p2 = test::random_vector(rng, 1.0);
     // R(t) = R0 · rot(t a + t² b), whose body angular velocity is not t a + t² b in general.
     const auto rotation = [&](double t) {
       const V3 w = t * a + t * t * b;
@@ -132,15 +138,19 @@ TEST(PolarDecomposition, FramePoseDerivativesAreThoseOfThePose) {
     const PoseDerivatives<double> d =
         frame_pose_derivatives(r, wb, dwb, position(t), p1 + 2 * t * p2, 2 * p2);
     EXPECT_EQ(d.pose, frame_pose(r, position(t)));
-    P fd1 = (frame_pose(rotation(t + h), position(t + h)) - frame_pose(rotation(t - h), position(t - h))) / (2 * h);
+    P fd1 = (frame_pose(rotation(t + h), position(t + h)) -
+             frame_pose(rotation(t - h), position(t - h))) /
+            (2 * h);
     if (dot(fd1.real_quat(), d.first.real_quat()) < -1e-3) fd1 = -fd1;  // Eigen's sign on both
     EXPECT_LT(max_abs_diff(fd1, d.first) / (1 + max_abs(d.first)), 1e-6) << trial;
     const Kinematics<double> k = kinematics_from_derivatives(t, d, V3(0.3, -0.2, 0.1), 1.0);
     EXPECT_LT((k.angular_velocity_body - wb).norm(), 1e-12 * (1 + wb.norm())) << trial;
     EXPECT_LT((k.angular_acceleration_body - dwb).norm(), 1e-12 * (1 + dwb.norm())) << trial;
     const V3 x(0.3, -0.2, 0.1);
-    EXPECT_LT((k.velocity - (dr * x + p1 + 2 * t * p2)).norm(), 1e-7 * (1 + k.velocity.norm())) << trial;
-    EXPECT_LT((k.acceleration - (ddr * x + 2 * p2)).norm(), 1e-4 * (1 + k.acceleration.norm())) << trial;
+    EXPECT_LT((k.velocity - (dr * x + p1 + 2 * t * p2)).norm(), 1e-7 * (1 + k.velocity.norm()))
+        << trial;
+    EXPECT_LT((k.acceleration - (ddr * x + 2 * p2)).norm(), 1e-4 * (1 + k.acceleration.norm()))
+        << trial;
   }
 }
 
@@ -190,7 +200,8 @@ M4 hermite_here(const Ends& e, double t0, double t1, double t) {
 }
 
 /// ∫ |X x − Y x|² dm over a body of mass m, second moment J about c: for X = (A, d), Y = (R, p).
-double mass_distance(const M3& a, const V3& d, const M3& r, const V3& p, double mass, const M3& j, const V3& c) {
+double mass_distance(const M3& a, const V3& d, const M3& r, const V3& p, double mass, const M3& j,
+                     const V3& c) {
   const V3 e = (a - r) * c + d - p;
   return mass * e.squaredNorm() + ((a - r) * j * (a - r).transpose()).trace();
 }
@@ -201,10 +212,12 @@ TEST(ProjectedHermiteMotion, IsTheProjectionOfTheHermiteInterpolantOfTheMatrices
     const M3 j = random_weight(rng);
     const V3 c = test::random_vector(rng, 1.0);
     const Ends e = random_ends(rng);
-    const ProjectedHermiteMotion m = ProjectedHermiteMotion::from_hermite(e.s0, e.ds0, e.s1, e.ds1, -0.3, 0.9, j, c);
+    const ProjectedHermiteMotion m =
+        ProjectedHermiteMotion::from_hermite(e.s0, e.ds0, e.s1, e.ds1, -0.3, 0.9, j, c);
     for (double t : {-0.3, -0.1, 0.2, 0.55, 0.9}) {
       const M4 x = hermite_here(e, -0.3, 0.9, t);
-      EXPECT_LT((m.hermite_matrix(t) - x).cwiseAbs().maxCoeff(), 1e-12 * (1 + x.cwiseAbs().maxCoeff()));
+      EXPECT_LT((m.hermite_matrix(t) - x).cwiseAbs().maxCoeff(),
+                1e-12 * (1 + x.cwiseAbs().maxCoeff()));
       const M3 a = x.topLeftCorner<3, 3>();
       const V3 d = x.topRightCorner<3, 1>();
       const P s = m.evaluate(t);
@@ -219,7 +232,8 @@ TEST(ProjectedHermiteMotion, IsTheProjectionOfTheHermiteInterpolantOfTheMatrices
       for (int k = 0; k < 8; ++k) {
         const M3 q = r * P::rotation(test::random_axis(rng), 0.01).rotation_matrix();
         EXPECT_GT(mass_distance(a, d, q, p, 1.7, j, c), best - 1e-13) << trial;
-        EXPECT_GT(mass_distance(a, d, r, V3(p + test::random_vector(rng, 0.01)), 1.7, j, c), best - 1e-13);
+        EXPECT_GT(mass_distance(a, d, r, V3(p + test::random_vector(rng, 0.01)), 1.7, j, c),
+                  best - 1e-13);
       }
     }
   }
@@ -234,10 +248,14 @@ TEST(ProjectedHermiteMotion, MeetsTheHermiteDataAtTheEndsExactly) {
     const M3 j = random_weight(rng);
     const V3 c = test::random_vector(rng, 1.0);
     const Ends e = random_ends(rng);
-    const ProjectedHermiteMotion m = ProjectedHermiteMotion::from_hermite(e.s0, e.ds0, e.s1, e.ds1, 0.2, 1.1, j, c);
-    const PoseDerivatives<double> a = m.evaluate_with_derivatives(0.2), b = m.evaluate_with_derivatives(1.1);
-    const double ep = std::max(max_abs_diff(a.pose, e.s0) / (1 + max_abs(e.s0)), max_abs_diff(b.pose, e.s1) / (1 + max_abs(e.s1)));
-    const double ed = std::max(max_abs_diff(a.first, e.ds0) / (1 + max_abs(e.ds0)), max_abs_diff(b.first, e.ds1) / (1 + max_abs(e.ds1)));
+    const ProjectedHermiteMotion m =
+        ProjectedHermiteMotion::from_hermite(e.s0, e.ds0, e.s1, e.ds1, 0.2, 1.1, j, c);
+    const PoseDerivatives<double> a = m.evaluate_with_derivatives(0.2),
+                                  b = m.evaluate_with_derivatives(1.1);
+    const double ep = std::max(max_abs_diff(a.pose, e.s0) / (1 + max_abs(e.s0)),
+                               max_abs_diff(b.pose, e.s1) / (1 + max_abs(e.s1)));
+    const double ed = std::max(max_abs_diff(a.first, e.ds0) / (1 + max_abs(e.ds0)),
+                               max_abs_diff(b.first, e.ds1) / (1 + max_abs(e.ds1)));
     EXPECT_LT(ep, 1e-13) << trial;
     EXPECT_LT(ed, 1e-12) << trial;
     worst = std::max({worst, ep, ed});
@@ -249,7 +267,8 @@ TEST(ProjectedHermiteMotion, ExactDerivativesAgreeWithCentralDifferences) {
   test::Rng rng(513);
   double worst = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    const ProjectedHermiteMotion m = random_segment(rng, random_weight(rng), test::random_vector(rng, 1.0));
+    const ProjectedHermiteMotion m =
+        random_segment(rng, random_weight(rng), test::random_vector(rng, 1.0));
     const double h = 1e-5 * (m.t1() - m.t0());
     for (double u : {0.0, 0.13, 0.37, 0.61, 0.87, 1.0}) {
       const double t = m.t0() + u * (m.t1() - m.t0());
@@ -257,8 +276,10 @@ TEST(ProjectedHermiteMotion, ExactDerivativesAgreeWithCentralDifferences) {
       EXPECT_EQ(d.pose, m.evaluate(t));
       EXPECT_EQ(d.first, m.derivative(t, 1));
       EXPECT_EQ(d.second, m.derivative(t, 2));
-      const P fd1 = finite_difference([&](double s) { return m.evaluate(s); }, t, h, FiniteDifference::kCentral);
-      const P fd2 = finite_difference([&](double s) { return m.derivative(s, 1); }, t, h, FiniteDifference::kCentral);
+      const P fd1 = finite_difference([&](double s) { return m.evaluate(s); }, t, h,
+                                      FiniteDifference::kCentral);
+      const P fd2 = finite_difference([&](double s) { return m.derivative(s, 1); }, t, h,
+                                      FiniteDifference::kCentral);
       const double e1 = max_abs_diff(fd1, d.first) / std::max(1.0, max_abs(d.first));
       const double e2 = max_abs_diff(fd2, d.second) / std::max(1.0, max_abs(d.second));
       EXPECT_LT(e1, 1e-6) << trial << " u " << u;
@@ -266,8 +287,10 @@ TEST(ProjectedHermiteMotion, ExactDerivativesAgreeWithCentralDifferences) {
       worst = std::max({worst, e1, e2});
     }
   }
-  EXPECT_THROW((void)random_segment(rng, M3::Identity(), V3::Zero()).derivative(0.0, 3), std::invalid_argument);
-  EXPECT_THROW((void)random_segment(rng, M3::Identity(), V3::Zero()).derivative(0.0, -1), std::invalid_argument);
+  EXPECT_THROW((void)random_segment(rng, M3::Identity(), V3::Zero()).derivative(0.0, 3),
+               std::invalid_argument);
+  EXPECT_THROW((void)random_segment(rng, M3::Identity(), V3::Zero()).derivative(0.0, -1),
+               std::invalid_argument);
   std::cout << "[ projected hermite ] worst relative |S′, S″ − central FD| " << worst << "\n";
 }
 
@@ -283,18 +306,22 @@ TEST(ProjectedHermiteMotion, ASphericalWeightGivesTheUnweightedPolarFactor) {
     };
     const ProjectedHermiteMotion unit = make(M3::Identity(), V3::Zero());
     const ProjectedHermiteMotion sphere = make(0.37 * M3::Identity(), V3::Zero());
-    const ProjectedHermiteMotion box = make(V3(1.0 / 12, 4.0 / 12, 16.0 / 12).asDiagonal(), V3::Zero());
+    const ProjectedHermiteMotion box =
+        make(V3(1.0 / 12, 4.0 / 12, 16.0 / 12).asDiagonal(), V3::Zero());
     double gap = 0;
     for (double t : {0.25, 0.5, 0.75}) {
       const M4 x = unit.hermite_matrix(t);
-      const Eigen::JacobiSVD<M3> svd(x.topLeftCorner<3, 3>(), Eigen::ComputeFullU | Eigen::ComputeFullV);
+      const Eigen::JacobiSVD<M3> svd(x.topLeftCorner<3, 3>(),
+                                     Eigen::ComputeFullU | Eigen::ComputeFullV);
       M3 r = svd.matrixU() * svd.matrixV().transpose();
-      if (r.determinant() < 0) r = svd.matrixU() * V3(1, 1, -1).asDiagonal() * svd.matrixV().transpose();
+      if (r.determinant() < 0)
+        r = svd.matrixU() * V3(1, 1, -1).asDiagonal() * svd.matrixV().transpose();
       const P s = unit.evaluate(t);
       EXPECT_LT(max_abs3(s.rotation_matrix() - r), 1e-13) << trial;
       EXPECT_LT((s.translation_part() - x.topRightCorner<3, 1>()).norm(), 1e-12 * (1 + x.norm()));
       EXPECT_LT(max_abs_diff(sphere.evaluate(t), s), 1e-13 * (1 + max_abs(s)));
-      EXPECT_LT(max_abs_diff(sphere.derivative(t, 2), unit.derivative(t, 2)), 1e-11 * (1 + max_abs(unit.derivative(t, 2))));
+      EXPECT_LT(max_abs_diff(sphere.derivative(t, 2), unit.derivative(t, 2)),
+                1e-11 * (1 + max_abs(unit.derivative(t, 2))));
       gap = std::max(gap, max_abs3(box.evaluate(t).rotation_matrix() - r));
     }
     if (gap > 1e-3) ++differs;
@@ -309,7 +336,8 @@ TEST(ProjectedHermiteMotion, TheSignIsThatOfTheDataAndContinuous) {
   test::Rng rng(515);
   double least = 1;
   for (int trial = 0; trial < 60; ++trial) {
-    const ProjectedHermiteMotion m = random_segment(rng, random_weight(rng), test::random_vector(rng, 1.0));
+    const ProjectedHermiteMotion m =
+        random_segment(rng, random_weight(rng), test::random_vector(rng, 1.0));
     const BezierMotion<double> g4(m.control_poses(), m.t0(), m.t1());
     P prev = m.evaluate(m.t0());
     EXPECT_LT(max_abs_diff(prev, m.control_poses().front()), 1e-13 * (1 + max_abs(prev)));
@@ -341,10 +369,14 @@ TEST(ProjectedHermiteMotion, FrameChanges) {
     const M3 rg = g.rotation_matrix();
     std::vector<P> moved;
     for (const P& s : m.control_poses()) moved.push_back(g * s);
-    const ProjectedHermiteMotion carried(moved, m.t0(), m.t1(), rg.transpose() * j * rg, g.reverse().transform_point(c));
+    const ProjectedHermiteMotion carried(moved, m.t0(), m.t1(), rg.transpose() * j * rg,
+                                         g.reverse().transform_point(c));
     for (double t : {-0.3, 0.1, 0.4, 0.9}) {
-      EXPECT_LT(max_abs_diff(carried.evaluate(t), g * m.evaluate(t)), 1e-12 * (1 + max_abs(m.evaluate(t)))) << trial;
-      EXPECT_LT(max_abs_diff(carried.derivative(t, 1), g * m.derivative(t, 1)), 1e-11 * (1 + max_abs(m.derivative(t, 1))));
+      EXPECT_LT(max_abs_diff(carried.evaluate(t), g * m.evaluate(t)),
+                1e-12 * (1 + max_abs(m.evaluate(t))))
+          << trial;
+      EXPECT_LT(max_abs_diff(carried.derivative(t, 1), g * m.derivative(t, 1)),
+                1e-11 * (1 + max_abs(m.derivative(t, 1))));
     }
   }
 }
@@ -352,14 +384,17 @@ TEST(ProjectedHermiteMotion, FrameChanges) {
 TEST(ProjectedHermiteMotion, RefusesBadInput) {
   const std::vector<P> four(4, P::identity());
   EXPECT_NO_THROW(ProjectedHermiteMotion(four, 0.0, 1.0));
-  EXPECT_THROW(ProjectedHermiteMotion(std::vector<P>(3, P::identity()), 0.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(ProjectedHermiteMotion(std::vector<P>(3, P::identity()), 0.0, 1.0),
+               std::invalid_argument);
   EXPECT_THROW(ProjectedHermiteMotion(four, 1.0, 1.0), std::invalid_argument);
   EXPECT_THROW(ProjectedHermiteMotion(four, 0.0, 1.0, -M3::Identity()), std::invalid_argument);
-  EXPECT_THROW(ProjectedHermiteMotion(four, 0.0, 1.0, V3(1, 0, 0).asDiagonal()), std::invalid_argument);
+  EXPECT_THROW(ProjectedHermiteMotion(four, 0.0, 1.0, V3(1, 0, 0).asDiagonal()),
+               std::invalid_argument);
   M3 asym = M3::Identity();
   asym(0, 1) = 0.5;
   EXPECT_THROW(ProjectedHermiteMotion(four, 0.0, 1.0, asym), std::invalid_argument);
-  EXPECT_NO_THROW(ProjectedHermiteMotion(four, 0.0, 1.0, V3(1, 1, 0).asDiagonal()));  // a thin plate
+  EXPECT_NO_THROW(
+      ProjectedHermiteMotion(four, 0.0, 1.0, V3(1, 1, 0).asDiagonal()));  // a thin plate
   std::vector<P> zero = four;
   zero.front() = P::zero();
   EXPECT_THROW(ProjectedHermiteMotion(zero, 0.0, 1.0), std::invalid_argument);

@@ -88,7 +88,8 @@ TEST(ProductBezierMotion, CoaxialRotationsAverageTheAnglesAndTheBodyOriginFollow
       ang += b[i] * th[i];
       p += b[i] * pts[i];
     }
-    const P expected = P::rotation(a, ang) * P::translation(p - P::rotation(a, ang).transform_point(kRef));
+    const P expected =
+        P::rotation(a, ang) * P::translation(p - P::rotation(a, ang).transform_point(kRef));
     EXPECT_LT(max_abs_diff(m.evaluate(u), expected), 1e-13) << u;
     // The body origin is where the rotation leaves it relative to the reference point.
     const Eigen::Matrix3d rot = Eigen::AngleAxisd(ang, a).toRotationMatrix();
@@ -178,7 +179,8 @@ TEST(ProductBezierMotion, ConstructionAndOrderChecks) {
   EXPECT_EQ(m.reference_norm(), 1.0);
   // S and −S are different control rotations: the tableau turns the other way round.
   const PB flipped({s[0], -s[1], s[2]}, kRef);
-  EXPECT_GT((flipped.evaluate(0.5).rotation_matrix() - m.evaluate(0.5).rotation_matrix()).norm(), 1e-3);
+  EXPECT_GT((flipped.evaluate(0.5).rotation_matrix() - m.evaluate(0.5).rotation_matrix()).norm(),
+            1e-3);
 }
 
 }  // namespace

@@ -44,8 +44,10 @@ TEST(SlerpMotion, CoaxialRotationsGiveTheBernsteinAverageOfTheAngles) {
   const SlerpMotion<double> m(s, 0.0, 2.0);
   for (double t : {0.0, 0.4, 1.0, 1.5, 2.0}) {
     const double u = t / 2.0, v = 1 - u;
-    const double ang = v * v * v * th[0] + 3 * v * v * u * th[1] + 3 * v * u * u * th[2] + u * u * u * th[3];
-    const double dang = 3 * (v * v * (th[1] - th[0]) + 2 * u * v * (th[2] - th[1]) + u * u * (th[3] - th[2])) / 2.0;
+    const double ang =
+        v * v * v * th[0] + 3 * v * v * u * th[1] + 3 * v * u * u * th[2] + u * u * u * th[3];
+    const double dang =
+        3 * (v * v * (th[1] - th[0]) + 2 * u * v * (th[2] - th[1]) + u * u * (th[3] - th[2])) / 2.0;
     EXPECT_LT(max_abs_diff(m.evaluate(t), P::rotation(a, ang)), 1e-13);
     // d/dt R(a, φ(t)) = ½φ' · (−sin φ/2, a-bivector · cos φ/2).
     const P r = P::rotation(a, ang + M_PI);  // cos→−sin, sin→cos
@@ -61,11 +63,15 @@ TEST(SlerpMotion, DerivativesAgainstFiniteDifferencesWithOrder) {
     const auto f = [&](double t) { return m.evaluate(t); };
     for (double t : {0.2, 1.5, 2.7}) {
       const P exact = m.derivative(t, 1);
-      const double e1 = max_abs_diff(finite_difference(f, t, 1e-2, FiniteDifference::kCentral), exact);
-      const double e2 = max_abs_diff(finite_difference(f, t, 5e-3, FiniteDifference::kCentral), exact);
+      const double e1 =
+          max_abs_diff(finite_difference(f, t, 1e-2, FiniteDifference::kCentral), exact);
+      const double e2 =
+          max_abs_diff(finite_difference(f, t, 5e-3, FiniteDifference::kCentral), exact);
       EXPECT_NEAR(e1 / e2, 4.0, 0.25) << n << " " << t;
-      const double f1 = max_abs_diff(finite_difference(f, t, 1e-2, FiniteDifference::kForward), exact);
-      const double f2 = max_abs_diff(finite_difference(f, t, 5e-3, FiniteDifference::kForward), exact);
+      const double f1 =
+          max_abs_diff(finite_difference(f, t, 1e-2, FiniteDifference::kForward), exact);
+      const double f2 =
+          max_abs_diff(finite_difference(f, t, 5e-3, FiniteDifference::kForward), exact);
       EXPECT_NEAR(f1 / f2, 2.0, 0.12) << n << " " << t;
       const P exact2 = m.derivative(t, 2);
       const double s1 = max_abs_diff(second_difference(f, t, 1e-2), exact2);
@@ -73,7 +79,8 @@ TEST(SlerpMotion, DerivativesAgainstFiniteDifferencesWithOrder) {
       EXPECT_NEAR(s1 / s2, 4.0, 0.3) << n << " " << t;
       // Third derivative: central difference of the exact second derivative.
       const auto g = [&](double x) { return m.derivative(x, 2); };
-      EXPECT_LT(max_abs_diff(finite_difference(g, t, 1e-4, FiniteDifference::kCentral), m.derivative(t, 3)),
+      EXPECT_LT(max_abs_diff(finite_difference(g, t, 1e-4, FiniteDifference::kCentral),
+                             m.derivative(t, 3)),
                 1e-5 * std::max(1.0, max_abs(m.derivative(t, 3))));
       const auto d = m.evaluate_with_derivatives(t);
       EXPECT_LT(max_abs_diff(d.pose, m.evaluate(t)), 1e-13);
@@ -86,7 +93,8 @@ TEST(SlerpMotion, DerivativesAgainstFiniteDifferencesWithOrder) {
 TEST(SlerpMotion, ErrorPaths) {
   EXPECT_THROW(SlerpMotion<double>({P()}), std::invalid_argument);
   EXPECT_THROW(SlerpMotion<double>({P(), P()}, 0.0, 0.0), std::invalid_argument);
-  EXPECT_THROW(SlerpMotion<double>({P(), P::translation(Vector3<double>(1, 0, 0)) * 0.0}), std::invalid_argument);
+  EXPECT_THROW(SlerpMotion<double>({P(), P::translation(Vector3<double>(1, 0, 0)) * 0.0}),
+               std::invalid_argument);
   EXPECT_THROW(SlerpMotion<double>(std::vector<P>(kMaxDegree + 2)), std::invalid_argument);
   const SlerpMotion<double> m({P(), P::rotation(Vector3<double>(0, 0, 1), 1.0)});
   EXPECT_THROW(m.derivative(0.5, 4), std::invalid_argument);

@@ -1,7 +1,7 @@
-// Shared by the fitting suites that compare the methods of issue 8 on one problem set: the
-// paper's three examples as MotionProblems (papers/mullineux2018/examples.json, read directly: io's
-// spec parser is a later layer), seeded random problems, and the check that a piecewise method
-// meets every constraint and is C¹ at its breakpoints (GoogleTest assertions).
+// Shared by the fitting suites that compare the methods on one problem set: the paper's three
+// examples as MotionProblems (papers/mullineux2018/examples.json, read directly: io's spec parser
+// is a later layer), seeded random problems, and the check that a piecewise method meets every
+// constraint and is C¹ at its breakpoints (GoogleTest assertions).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -46,8 +46,8 @@ inline std::vector<fitting::MotionProblem> paper_example_problems() {
     for (const nlohmann::json& p : all.at(name).at("poses")) {
       fitting::PoseConstraint c{
           p.at("t").get<double>(),
-          Pose<double>::from_position_axis_angle(v3(p.at("position")), normalized_axis(v3(p.at("axis"))),
-                                                 p.at("angle").get<double>()),
+          Pose<double>::from_position_axis_angle(
+              v3(p.at("position")), normalized_axis(v3(p.at("axis"))), p.at("angle").get<double>()),
           std::nullopt};
       if (p.contains("velocity"))
         c.twist = fitting::Twist{v3(p.at("velocity")), v3(p.at("angular_velocity"))};
@@ -95,7 +95,9 @@ template <class Segment>
 void expect_meets_constraints(const PiecewiseMotion<Segment>& m, const fitting::MotionProblem& pr,
                               ConstraintWorst& worst, const std::string& what) {
   using V3 = Vector3<double>;
-  const auto rel = [](const V3& got, const V3& want) { return (got - want).norm() / (1 + want.norm()); };
+  const auto rel = [](const V3& got, const V3& want) {
+    return (got - want).norm() / (1 + want.norm());
+  };
   const std::vector<fitting::PoseConstraint> c = fitting::with_twists(pr);
   const V3& r = pr.reference_point;
   ASSERT_EQ(m.segment_count() + 1, c.size()) << what;

@@ -45,7 +45,8 @@ Vector3<T> random_axis(Rng& rng) {
 /// A unit pose: position uniform in [−position_scale, position_scale]³, a uniform axis and an
 /// angle uniform in [min_angle, max_angle).
 template <class T = double>
-Pose<T> random_pose(Rng& rng, double position_scale = 3.0, double min_angle = -3.0, double max_angle = 3.0) {
+Pose<T> random_pose(Rng& rng, double position_scale = 3.0, double min_angle = -3.0,
+                    double max_angle = 3.0) {
   const Vector3<T> r = random_vector<T>(rng, position_scale);
   const Vector3<T> a = random_axis<T>(rng);
   std::uniform_real_distribution<double> ang(min_angle, max_angle);

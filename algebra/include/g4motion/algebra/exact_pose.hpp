@@ -2,11 +2,13 @@
 // multivector of G4 (multivector.hpp).
 //
 // The paper prints a pose as the ε⁰ coefficients of 1, e12, e13, e23 and the ε¹ coefficients of
-// e01, e02, e03, ω (Mullineux, Cripps & Cross 2018, Section 2 and Section 6; errata.md). So
+// e01, e02, e03, ω (Mullineux, Cripps & Cross 2018, Sections 2 and 6;
+// papers/mullineux2018/conventions.md). So
 //   to_multivector(s, t1, t2, t3, b12, b13, b23, p)
 //     = s + ε(t1 e01 + t2 e02 + t3 e03) + b12 e12 + b13 e13 + b23 e23 + ε p ω      (exact),
 // and to_pose is the ε → 0 reduction that reads those eight coefficients back, discarding the
-// higher powers that exact products carry (e.g. T̄T = 1 + ε|u|²), which do not change the transform.
+// higher powers that exact products carry (e.g. T̄T = 1 + ε|u|²), which do not change the
+// transform.
 #pragma once
 
 #include <array>
@@ -60,8 +62,8 @@ Pose<T> to_pose(const Multivector<T>& m) {
                                            : laurent_detail::epsilon_power(power)}));
     }
     if (x.precision() <= power) {
-      throw std::domain_error(laurent_detail::cat({"to_pose: the ", blade_name(mask),
-                                                   " coefficient is not known to the needed power"}));
+      throw std::domain_error(laurent_detail::cat(
+          {"to_pose: the ", blade_name(mask), " coefficient is not known to the needed power"}));
     }
     c[i] = x.coefficient(power);
   }

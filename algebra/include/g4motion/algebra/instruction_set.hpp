@@ -15,8 +15,8 @@
 // types with element-wise arithmetic, comparisons and ?:, __builtin_shufflevector (in GCC since
 // 12), #pragma GCC unroll and __builtin_cpu_supports. Elsewhere only the scalar twins are built
 // (instruction_set_compiled says which).
-#if defined(__x86_64__) && \
-    ((defined(__clang__) && __clang_major__ >= 14) || (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 12))
+#if defined(__x86_64__) && ((defined(__clang__) && __clang_major__ >= 14) || \
+                            (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 12))
 #define G4MOTION_HAVE_VECTOR_EXTENSIONS 1
 #else
 #define G4MOTION_HAVE_VECTOR_EXTENSIONS 0
@@ -49,8 +49,9 @@ inline InstructionSet instruction_set_limit() {
     if (v.empty() || v == "avx512") return InstructionSet::avx512;
     if (v == "avx2") return InstructionSet::avx2_fma;
     if (v == "generic") return InstructionSet::generic;
-    throw std::invalid_argument("G4MOTION_ISA must be one of generic, avx2, avx512 (or unset); got '" +
-                                std::string(v) + "'");
+    throw std::invalid_argument(
+        "G4MOTION_ISA must be one of generic, avx2, avx512 (or unset); got '" + std::string(v) +
+        "'");
   }();
   return limit;
 }
@@ -64,7 +65,8 @@ constexpr bool instruction_set_compiled(InstructionSet isa) noexcept {
 
 /// The widest instruction set whose kernels this build compiled.
 constexpr InstructionSet widest_compiled_instruction_set() noexcept {
-  return instruction_set_compiled(InstructionSet::avx512) ? InstructionSet::avx512 : InstructionSet::generic;
+  return instruction_set_compiled(InstructionSet::avx512) ? InstructionSet::avx512
+                                                          : InstructionSet::generic;
 }
 
 #define G4MOTION_DETAIL_STRINGIFY_(x) #x
@@ -90,7 +92,8 @@ namespace instruction_set_detail {
 /// G4MOTION_ISA allows it (checked once).
 inline bool avx512f_usable() {
 #if G4MOTION_HAVE_VECTOR_EXTENSIONS
-  static const bool has = __builtin_cpu_supports("avx512f") && instruction_set_limit() >= InstructionSet::avx512;
+  static const bool has =
+      __builtin_cpu_supports("avx512f") && instruction_set_limit() >= InstructionSet::avx512;
   return has;
 #else
   return false;
@@ -123,7 +126,9 @@ namespace instruction_set_detail {
 /// The choice of best_instruction_set (out of line, so that the callers of the products that
 /// dispatch on it stay small enough for clang to inline them).
 [[gnu::noinline]] inline InstructionSet choose_best_instruction_set() {
-  return avx512f_usable() ? InstructionSet::avx512 : avx2_fma_usable() ? InstructionSet::avx2_fma : InstructionSet::generic;
+  return avx512f_usable()    ? InstructionSet::avx512
+         : avx2_fma_usable() ? InstructionSet::avx2_fma
+                             : InstructionSet::generic;
 }
 }  // namespace instruction_set_detail
 

@@ -1,12 +1,12 @@
 // The geometric algebra G4 of Mullineux, Cripps & Cross (CAGD 2018), Section 2, over Laurent-series
-// scalars (eq. (2)): 16 blades e_σ, σ an ordered subset of {0,1,2,3}, with e_i e_j = e_ij = −e_j e_i
-// (i ≠ j), e0² = ε⁻¹, e1² = e2² = e3² = 1, ω = e0123 (so εω² = 1).
+// scalars (eq. (2)): 16 blades e_σ, σ an ordered subset of {0,1,2,3}, with
+// e_i e_j = e_ij = −e_j e_i (i ≠ j), e0² = ε⁻¹, e1² = e2² = e3² = 1, ω = e0123 (so εω² = 1).
 //
 // A blade is addressed by its bitmask: bit i set ⇔ e_i present (mask 1 = e0, 2 = e1, 3 = e01, ...,
-// 15 = e0123 = ω); its canonical form lists the indices in ascending order. Note e13 (mask 10) is the
-// stored blade, so e31 = −e13 (errata.md).
+// 15 = e0123 = ω); its canonical form lists the indices in ascending order. Note e13 (mask 10) is
+// the stored blade, so e31 = −e13.
 //
-// Conventions (errata.md, checked against the paper's printed poses):
+// Conventions (papers/mullineux2018/conventions.md, checked against the paper's printed poses):
 //   point P = W e0 + X e1 + Y e2 + Z e3 ↔ (X/W, Y/W, Z/W);   action P ↦ S̄ P S;
 //   rotation R = cos(γ/2) + sin(γ/2)(a1 e23 + a2 e31 + a3 e12)     (eq. (3), 2θ = γ);
 //   translation through d: T = 1 + ½ ε e0 d                          (eq. (4) with d = 2u);
@@ -110,7 +110,7 @@ class Multivector {
   friend Multivector operator*(Multivector a, const Scalar& k) { return a *= k; }
   friend Multivector operator*(const Scalar& k, Multivector a) { return a *= k; }
 
-  // ---- geometric product (Section 2): e_A e_B = sign(A,B) · ε^{shift(A,B)} e_{A xor B} -----------
+  // ---- geometric product (Section 2): e_A e_B = sign(A,B) · ε^{shift(A,B)} e_{A xor B} ----------
   friend Multivector operator*(const Multivector& a, const Multivector& b) { return product(a, b); }
   static Multivector product(const Multivector& a, const Multivector& b) {
     return product(a, b, best_instruction_set());
@@ -119,8 +119,8 @@ class Multivector {
   /// supported; see instruction_set_supported): generic is the scalar dense table; avx2_fma
   /// covers even operands only (poses) and takes the scalar path for the rest; avx512 covers both.
   /// Other coefficient types ignore it.
-  G4MOTION_DETAIL_INLINE_DISPATCH static Multivector product(const Multivector& a, const Multivector& b,
-                                                             [[maybe_unused]] InstructionSet kernel) {
+  G4MOTION_DETAIL_INLINE_DISPATCH static Multivector product(
+      const Multivector& a, const Multivector& b, [[maybe_unused]] InstructionSet kernel) {
 #if G4MOTION_HAVE_VECTOR_EXTENSIONS
     if constexpr (std::is_same_v<T, double>) {
       if (kernel == InstructionSet::avx512) return product_avx512(a, b);
@@ -137,50 +137,61 @@ class Multivector {
   // when the operands do not qualify. Compiled for the kernel's instruction set, so that the bulk
   // conversions and the kernel are inlined into one function and the arrays between them need not
   // round-trip through memory.
-  __attribute__((target("avx512f"), flatten)) static Multivector product_avx512(const Multivector& a, const Multivector& b)
+  __attribute__((target("avx512f"), flatten)) static Multivector product_avx512(
+      const Multivector& a, const Multivector& b)
     requires std::is_same_v<T, double>
   {
-    return product_vectorized<detail::kernels::monomial_product_avx512, InstructionSet::avx512>(a, b);
+    using detail::kernels::monomial_product_avx512;
+    return product_vectorized<monomial_product_avx512, InstructionSet::avx512>(a, b);
   }
-  __attribute__((target("avx2,fma"), flatten)) static Multivector product_avx2(const Multivector& a, const Multivector& b)
+  __attribute__((target("avx2,fma"), flatten)) static Multivector product_avx2(
+      const Multivector& a, const Multivector& b)
     requires std::is_same_v<T, double>
   {
-    return product_vectorized<detail::kernels::monomial_product_avx2, InstructionSet::avx2_fma>(a, b);
+    using detail::kernels::monomial_product_avx2;
+    return product_vectorized<monomial_product_avx2, InstructionSet::avx2_fma>(a, b);
   }
   // (Out of line: the fallback stays compiled for the baseline.)
-  __attribute__((noinline)) static Multivector product_fallback(const Multivector& a, const Multivector& b) {
+  __attribute__((noinline)) static Multivector product_fallback(const Multivector& a,
+                                                                const Multivector& b) {
     return product_portable(a, b);
   }
-  template <bool (*Kernel)(const detail::kernels::MonomialOperand&, const detail::kernels::MonomialOperand&,
+  template <bool (*Kernel)(const detail::kernels::MonomialOperand&,
+                           const detail::kernels::MonomialOperand&,
                            detail::kernels::MonomialProduct&),
             InstructionSet isa>
-  __attribute__((always_inline)) static Multivector product_vectorized(const Multivector& a, const Multivector& b)
+  __attribute__((always_inline)) static Multivector product_vectorized(
+      const Multivector& a, const Multivector& b)
     requires std::is_same_v<T, double>
   {
     detail::kernels::MonomialOperand da, db;
     detail::kernels::MonomialProduct out;
-    const bool done = gather_monomial_operand(a, da, isa) && gather_monomial_operand(b, db, isa) && Kernel(da, db, out);
+    const bool done = gather_monomial_operand(a, da, isa) && gather_monomial_operand(b, db, isa) &&
+                      Kernel(da, db, out);
     // Either prvalue initializes the returned object itself (no copy of 16 series on return); the
     // result is built only once the operands have been read, so that its fresh series, which the
     // assignment overwrites whole, need not be stored first.
     return done ? assigned_product<isa>(out) : product_fallback(a, b);
   }
   template <InstructionSet isa>
-  __attribute__((always_inline)) static Multivector assigned_product(const detail::kernels::MonomialProduct& out)
+  __attribute__((always_inline)) static Multivector assigned_product(
+      const detail::kernels::MonomialProduct& out)
     requires std::is_same_v<T, double>
   {
     Multivector r;
-    Scalar::assign_exact_monomial_pairs(std::span<Scalar, kBladeCount>(r.c_), out.valuation.data(), out.terms.data(),
-                                        out.present, out.two, isa);
+    Scalar::assign_exact_monomial_pairs(std::span<Scalar, kBladeCount>(r.c_), out.valuation.data(),
+                                        out.terms.data(), out.present, out.two, isa);
     return r;
   }
   // An all-monomial operand in the kernels' form: false if some coefficient is inexact or has
   // more than one term.
-  static bool gather_monomial_operand(const Multivector& x, detail::kernels::MonomialOperand& d, InstructionSet isa)
+  static bool gather_monomial_operand(const Multivector& x, detail::kernels::MonomialOperand& d,
+                                      InstructionSet isa)
     requires std::is_same_v<T, double>
   {
-    return Scalar::gather_exact_monomials(std::span<const Scalar, kBladeCount>(x.c_), d.power.data(),
-                                          d.coef.data(), d.present, d.lo, d.hi, isa);
+    return Scalar::gather_exact_monomials(std::span<const Scalar, kBladeCount>(x.c_),
+                                          d.power.data(), d.coef.data(), d.present, d.lo, d.hi,
+                                          isa);
   }
 #endif
   static Multivector product_portable(const Multivector& a, const Multivector& b) {
@@ -232,7 +243,8 @@ class Multivector {
         const long long hi = static_cast<long long>(ahi) + bhi;
         const long long span = hi - lo + 1;
         // (only powers strictly between ±kExact: the table's offsets are ints relative to lo)
-        if (span <= kFastSpan && lo > -static_cast<long long>(Scalar::kExact) && hi < Scalar::kExact) {
+        if (span <= kFastSpan && lo > -static_cast<long long>(Scalar::kExact) &&
+            hi < Scalar::kExact) {
           return product_dense(a, b, ia, na, ib, nb, static_cast<int>(lo), static_cast<int>(span));
         }
       }
@@ -260,13 +272,14 @@ class Multivector {
 
   friend bool operator==(const Multivector& a, const Multivector& b) { return a.c_ == b.c_; }
 
-  // ---- involutions and projections ----------------------------------------------------------------
+  // ---- involutions and projections --------------------------------------------------------------
   // The reverse ā (Section 2): reverse the index order of every blade, sign (−1)^{k(k−1)/2}.
   Multivector reverse() const {
     Multivector r = *this;
     for (int m = 0; m < kBladeCount; ++m) {
       const int k = blade_grade(m);
-      if ((k * (k - 1) / 2) % 2 != 0) r.c_[static_cast<std::size_t>(m)] = -r.c_[static_cast<std::size_t>(m)];
+      if ((k * (k - 1) / 2) % 2 != 0)
+        r.c_[static_cast<std::size_t>(m)] = -r.c_[static_cast<std::size_t>(m)];
     }
     return r;
   }
@@ -287,8 +300,9 @@ class Multivector {
     for (int m = 0; m < kBladeCount; ++m) {
       const Scalar& c = c_[static_cast<std::size_t>(m)];
       if (c.valuation() < 0) {
-        throw std::domain_error(laurent_detail::cat({"Multivector::limit: negative powers of ε in the ",
-                                                     blade_name(m), " coefficient ", c.to_string()}));
+        throw std::domain_error(
+            laurent_detail::cat({"Multivector::limit: negative powers of ε in the ", blade_name(m),
+                                 " coefficient ", c.to_string()}));
       }
       r.c_[static_cast<std::size_t>(m)] = Scalar(c.standard_part());
     }
@@ -354,19 +368,22 @@ class Multivector {
 
  private:
   static void check_mask(int mask) {
-    if (mask < 0 || mask >= kBladeCount) throw std::out_of_range("Multivector: blade mask out of range");
+    if (mask < 0 || mask >= kBladeCount)
+      throw std::out_of_range("Multivector: blade mask out of range");
   }
   Multivector parity_part(int parity) const {
     Multivector r;
     for (int m = 0; m < kBladeCount; ++m) {
-      if (blade_grade(m) % 2 == parity) r.c_[static_cast<std::size_t>(m)] = c_[static_cast<std::size_t>(m)];
+      if (blade_grade(m) % 2 == parity)
+        r.c_[static_cast<std::size_t>(m)] = c_[static_cast<std::size_t>(m)];
     }
     return r;
   }
   static constexpr std::array<int, kBladeCount * kBladeCount> make_sign_table() {
     std::array<int, kBladeCount * kBladeCount> t{};
     for (int i = 0; i < kBladeCount; ++i) {
-      for (int j = 0; j < kBladeCount; ++j) t[static_cast<std::size_t>(i * kBladeCount + j)] = blade_product_sign(i, j);
+      for (int j = 0; j < kBladeCount; ++j)
+        t[static_cast<std::size_t>(i * kBladeCount + j)] = blade_product_sign(i, j);
     }
     return t;
   }
@@ -393,7 +410,8 @@ class Multivector {
     return gather_monomials(x, t, std::make_integer_sequence<int, kBladeCount>{});
   }
   template <int... M>
-  static bool gather_monomials(const Multivector& x, MonoTerms& t, std::integer_sequence<int, M...>) {
+  static bool gather_monomials(const Multivector& x, MonoTerms& t,
+                               std::integer_sequence<int, M...>) {
     int n = 0, lo = Scalar::kExact, hi = -Scalar::kExact;
     unsigned blades = 0;
     std::size_t bad = 0;
@@ -430,10 +448,12 @@ class Multivector {
     static constexpr std::array<T, kBladeCount * kBladeCount> kSignT = make_sign_table_t();
     // Rows that can receive a term: blade parities add under the product (even·even, odd·odd →
     // even; mixed → odd). Rows outside this set are never written and stay exact zeros.
-    constexpr unsigned kEven = detail::kernels::kEvenBladeSet, kOdd = ~detail::kernels::kEvenBladeSet & 0xffffu;
+    constexpr unsigned kEven = detail::kernels::kEvenBladeSet,
+                       kOdd = ~detail::kernels::kEvenBladeSet & 0xffffu;
     const bool ae = (ta.blades & kEven) != 0, ao = (ta.blades & kOdd) != 0;
     const bool be = (tb.blades & kEven) != 0, bo = (tb.blades & kOdd) != 0;
-    const unsigned rows = (((ae && be) || (ao && bo)) ? kEven : 0u) | (((ae && bo) || (ao && be)) ? kOdd : 0u);
+    const unsigned rows =
+        (((ae && be) || (ao && bo)) ? kEven : 0u) | (((ae && bo) || (ao && be)) ? kOdd : 0u);
     // Right operand: row offset of blade j's term in the table, (i ^ j)·S + (position in the row)
     // = i·S ^ (j·S + position) since the position is < S; the position is (a power − ta.lo) +
     // (b power − tb.lo) + 1 + shift, with the metric shift −1 when both blades contain e0.
@@ -567,7 +587,7 @@ class Multivector {
   std::array<Scalar, kBladeCount> c_{};
 };
 
-// ---- the paper's products (Section 2): x·y = ½(xy + yx), x∧y = ½(xy − yx) ---------------------------
+// ---- the paper's products (Section 2): x·y = ½(xy + yx), x∧y = ½(xy − yx) -----------------------
 template <class T>
 Multivector<T> inner(const Multivector<T>& x, const Multivector<T>& y) {
   return (x * y + y * x) * Laurent<T>(T(1) / T(2));
@@ -601,7 +621,7 @@ Laurent<T> weight(const Multivector<T>& P) {
   return P[1];
 }
 
-// Translation through d: T = 1 + ½ ε e0 d (eq. (4) with d = 2u; errata.md).
+// Translation through d: T = 1 + ½ ε e0 d (eq. (4) with d = 2u; conventions.md).
 template <class T>
 Multivector<T> translator(const Laurent<T>& d1, const Laurent<T>& d2, const Laurent<T>& d3) {
   const Laurent<T> half_eps = Laurent<T>::monomial(T(1) / T(2), 1);
@@ -612,8 +632,9 @@ Multivector<T> translator(const Laurent<T>& d1, const Laurent<T>& d2, const Laur
   return t;
 }
 
-// R = c + s(a1 e23 + a2 e31 + a3 e12) (eq. (3)) from the half-angle cosine c and sine s and the unit
-// axis a; no trigonometry, so exact rotors (c = 3/5, s = 4/5, rational unit axes) are available.
+// R = c + s(a1 e23 + a2 e31 + a3 e12) (eq. (3)) from the half-angle cosine c and sine s and the
+// unit axis a; no trigonometry, so exact rotors (c = 3/5, s = 4/5, rational unit axes) are
+// available.
 template <class T>
 Multivector<T> rotor(const Laurent<T>& c, const Laurent<T>& s, const Laurent<T>& a1,
                      const Laurent<T>& a2, const Laurent<T>& a3) {
@@ -643,7 +664,8 @@ Multivector<T> rotor_angle(const std::array<T, 3>& axis, const T& angle) {
 }
 
 // Pose (r, a, γ) of Section 6: S = R(a, γ) T(r), rotate about the origin, then place the reference
-// point at r (errata.md). Closed form: S = c + s b + ε e0 (c u − s a×u) + ε s (a·u) ω, u = r/2.
+// point at r (conventions.md). Closed form: S = c + s b + ε e0 (c u − s a×u) + ε s (a·u) ω with
+// u = r/2.
 template <class T>
 Multivector<T> pose(const std::array<T, 3>& r, const std::array<T, 3>& axis, const T& angle) {
   return rotor_angle<T>(axis, angle) * translator<T>(r[0], r[1], r[2]);
@@ -655,13 +677,14 @@ Multivector<T> act(const Multivector<T>& S, const Multivector<T>& P) {
   return S.reverse() * P * S;
 }
 
-// The Cartesian point of P: the ε⁰ coefficients of e1, e2, e3 over that of e0 (errata.md).
+// The Cartesian point of P: the ε⁰ coefficients of e1, e2, e3 over that of e0 (conventions.md).
 template <class T>
 std::array<T, 3> cartesian(const Multivector<T>& P) {
   for (int m : {1, 2, 4, 8}) {
     if (P[m].valuation() < 0) {
-      throw std::domain_error(laurent_detail::cat({"cartesian: negative powers of ε in the ",
-                                                   blade_name(m), " coefficient ", P[m].to_string()}));
+      throw std::domain_error(
+          laurent_detail::cat({"cartesian: negative powers of ε in the ", blade_name(m),
+                               " coefficient ", P[m].to_string()}));
     }
     if (P[m].precision() <= 0) {
       throw std::domain_error(laurent_detail::cat(
@@ -701,16 +724,17 @@ void require_even(const Multivector<T>& S, const char* who) {
   const Multivector<T> o = S.odd();
   for (int m = 0; m < kBladeCount; ++m) {
     if (!o[m].is_zero()) {
-      throw std::domain_error(laurent_detail::cat({who, ": not an even element (the ", blade_name(m),
-                                                   " coefficient is ", o[m].to_string(), ")"}));
+      throw std::domain_error(
+          laurent_detail::cat({who, ": not an even element (the ", blade_name(m),
+                               " coefficient is ", o[m].to_string(), ")"}));
     }
   }
 }
 }  // namespace multivector_detail
 
-// S divided by the pseudoscalar square root λ of S̄S, so that S̄S = 1 + O(ε^precision). S̄S of an even
-// S is self-reverse and even, hence of the form α + βω; λ commutes with even elements and generates
-// the identity transform (Section 2), so the transform of S is unchanged.
+// S divided by the pseudoscalar square root λ of S̄S, so that S̄S = 1 + O(ε^precision). S̄S of an
+// even S is self-reverse and even, hence of the form α + βω; λ commutes with even elements and
+// generates the identity transform (Section 2), so the transform of S is unchanged.
 namespace multivector_detail {
 // The pseudoscalar square root λ = p + qω of S̄S and its inverse λ⁻¹ = (p − qω)/(p² − q²ε⁻¹), to
 // working precision wp.

@@ -1,4 +1,4 @@
-// Numerical cross-checks of the end construction with Ceres (issue 4).
+// Numerical cross-checks of the end construction (Theorem 5.1) with Ceres.
 //
 // fit_end_control_pose(): S1 by least squares — the residuals are the velocity and angular
 // velocity constraints at the start, evaluated with Jets through the exact motion derivative
@@ -58,7 +58,8 @@ EndFitResult fit_end_control_pose(const Pose<double>& s0, const Vector3<double>&
 /// Levenberg–Marquardt over unit poses (PoseManifold) from `initial`: 6 equations in 6 unknowns,
 /// the independent check of second_end_control_pose (end_construction.hpp) for a unit S0.
 EndFitResult fit_second_end_control_pose(const Pose<double>& s0, const Pose<double>& s1,
-                                         const Vector3<double>& reference_point, const Vector3<double>& acceleration,
+                                         const Vector3<double>& reference_point,
+                                         const Vector3<double>& acceleration,
                                          const Vector3<double>& angular_acceleration, double rate,
                                          const SecondEndRates& second, const Pose<double>& initial);
 

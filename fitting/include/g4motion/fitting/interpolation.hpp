@@ -5,10 +5,10 @@
 // for an interior velocity, S'(t_k) = P_k W_k with W_k the world twist (end_construction.hpp,
 // world_twist), and for an interior acceleration S''(t_k) = P_k (W_k² + W_k'). An end
 // acceleration fixes S2 (resp. Sn−2) by the construction past Theorem 5.1 (end_construction.hpp,
-// second_end_control_pose; papers/mullineux2018/acceleration.md). The paper's quartic mid formula S2 = (16Pm − (S0 + 4S1 + 4S3 + S4))/6 (Section 6)
-// is the case n = 4 with one pose at t = ½. A degree above the number of constraints leaves free
-// control poses: they minimise Σ|Δ²S_i|² (second differences of the control poses) subject to
-// the constraints.
+// second_end_control_pose; papers/mullineux2018/acceleration.md). The paper's quartic mid formula
+// S2 = (16Pm − (S0 + 4S1 + 4S3 + S4))/6 (Section 6) is the case n = 4 with one pose at t = ½. A
+// degree above the number of constraints leaves free control poses: they minimise Σ|Δ²S_i|² (second
+// differences of the control poses) subject to the constraints.
 //
 // Clamped B-spline of degree d ≥ 3 through N poses with end velocities, and optionally velocities
 // at any interior pose and accelerations at the ends: one control pose per condition (N + 2 with
@@ -167,34 +167,13 @@ Pose<double> quartic_mid_control_pose(const Pose<double>& s0, const Pose<double>
 // ---- clamped B-spline interpolation ---------------------------------------------------------
 //
 // The clamped B-spline of degree d ≥ 3 through N poses P_k at t_0 < ... < t_{N−1}, with the
-// velocities (Twist) at the first and last poses, optionally a velocity at any interior pose and
-// optionally the accelerations (TwistRate) at the first and/or last pose. Each is one condition
-// on S: S(t_k) = P_k (eq. (5)); S'(t_k) = P_k W_k with W_k = world_twist(P_k, reference point,
-// v_k, Ω_k) (end_construction.hpp; linear in the control poses, as in bezier_layout); at an end,
-// S'' from the accelerations. There are as many control poses as conditions, M = N + (number of
-// twists) + (number of accelerations).
-//
-// Knots: the averaging of Piegl & Tiller (The NURBS Book, eq. (9.8)) applied to the list
-// L_0 ≤ ... ≤ L_{M−1} in which each t_k is repeated once per condition at k (pose, velocity,
-// acceleration): d + 1 copies of t_0 and of t_{N−1} and the M − d − 1 interior knots
-// u_{j+d} = (L_j + ... + L_{j+d−1})/d, j = 1..M−d−1. With velocities at the two ends only
-// (L = t_0, t_0, t_1, ..., t_{N−1}, t_{N−1}) this is exactly eq. (9.22); with a derivative at every
-// point it is an alternative, for any d, to the knots their §9.2.4 gives for d = 2 and 3. Each interior knot is a mean of d consecutive entries of L, and no value occurs more
-// than 3 ≤ d times in L, so the knots increase strictly inside the domain and every condition i
-// lies strictly inside the support (u_i, u_{i+d+1}) of the i-th B-spline (the Schoenberg–Whitney
-// condition with multiplicities, which makes the Hermite collocation matrix non-singular: de Boor,
-// A Practical Guide to Splines, XIII). The solver checks it in floating point and throws
-// ConstraintError(singular) where rounding of nearly equal parameters breaks it.
-//
-// Ends: P0 = the first pose, P1 by Theorem 5.1 (end_construction.hpp) at the first-order rate
-// bspline_end_rates(), and with an acceleration P2 = second_end_control_pose(P0, P1, ...) at the
-// second-order rates bspline_second_end_rates(); the far end mirrored (far_end_control_pose,
-// far_second_end_control_pose). The remaining M − (2 or 3) − (2 or 3) control poses solve the
-// banded system of the interior conditions (bandwidths ≤ d; O(N d²) time, O(N d) memory, never
-// dense): without interior velocities the collocation matrix is totally positive and is solved
-// without pivoting (as before: the results are those of eq. (9.22) bit for bit); with derivative
-// rows it is not, and a banded LU with partial pivoting (as LAPACK's dgbsv: kl extra
-// super-diagonals of fill) solves it, each derivative row scaled to entries of at most 1.
+// velocities at the first and last poses, optionally a velocity at any interior pose and the
+// accelerations at either end: one control pose per condition (S(t_k) = P_k, S'(t_k) = P_k W_k,
+// S'' at an end), knots by averaging the parameters repeated once per condition (Piegl & Tiller
+// eq. (9.8), which is their eq. (9.22) with end velocities only), the end control poses by Theorem
+// 5.1 and past it at the B-spline end rates, and the rest by a banded solve (O(N d²) time, O(N d)
+// memory; partial pivoting once derivative rows are present). The knots, why the system is
+// non-singular (Schoenberg–Whitney) and the solve: papers/mullineux2018/bspline_interpolation.md.
 
 /// Options of interpolate_bspline(): degree d ≥ 3; `degree` unset: the smallest d ≥ 3 (up to
 /// min(kMaxDegree, M − 1)) for which both ends, with their accelerations, are feasible.
@@ -210,16 +189,16 @@ std::vector<double> bspline_interpolation_knots(std::span<const double> t, int d
 /// its acceleration), see the section comment: eq. (9.8) averaging of the list with t_k repeated
 /// conditions[k] times, M = Σ conditions[k] control poses, M + d + 1 knots. Throws
 /// ConstraintError(invalid) for sizes that differ, a count outside 1..3, N < 2 or M < d + 1.
-std::vector<double> bspline_interpolation_knots(std::span<const double> t, std::span<const int> conditions,
-                                                int degree);
+std::vector<double> bspline_interpolation_knots(std::span<const double> t,
+                                                std::span<const int> conditions, int degree);
 
 /// The clamped B-spline of degree d through the poses at the parameters with the end twists:
 /// N + 2 control poses; P1 and P_N by Theorem 5.1 with bspline_end_rates(); the interior ones by
 /// a banded solve without pivoting (the collocation matrix is totally positive). O(N d²) time.
 /// Throws ConstraintError (invalid input, infeasible ends).
-BSplineMotion<double> interpolate_bspline(std::span<const double> t, std::span<const Pose<double>> poses,
-                                          const Twist& start, const Twist& end,
-                                          const BSplineOptions& options = {});
+BSplineMotion<double> interpolate_bspline(std::span<const double> t,
+                                          std::span<const Pose<double>> poses, const Twist& start,
+                                          const Twist& end, const BSplineOptions& options = {});
 
 /// The same from constraints (see the section comment): the first and last must carry twists
 /// (else ConstraintError::Kind::unsupported at that end); any interior pose may carry one; the

@@ -1,5 +1,5 @@
-// Reading and writing whole files. Every writer of g4motion goes through write_file_atomically, so a
-// reader never sees a partial file: the content goes to a temporary file in the same directory,
+// Reading and writing whole files. Every writer of g4motion goes through write_file_atomically, so
+// a reader never sees a partial file: the content goes to a temporary file in the same directory,
 // which is then renamed over the target.
 #pragma once
 

@@ -40,7 +40,8 @@ std::vector<double> read_numbers(const Json& j, const std::string& pointer, std:
 const Json& require_field(const Json& obj, const char* key, const std::string& pointer);
 /// InputError(pointer/key, "unknown field<detail>") for the first key of `obj` not in `allowed`.
 void reject_unknown_fields(const Json& obj, const std::string& pointer,
-                           std::initializer_list<std::string_view> allowed, const std::string& detail);
+                           std::initializer_list<std::string_view> allowed,
+                           const std::string& detail);
 
 /// The pointer of the first non-finite floating-point number in `j` (below `pointer`), or false.
 bool find_non_finite(const Json& j, std::string& where, const std::string& pointer = "");

@@ -1,7 +1,8 @@
 // The limits that protect the machine from what a user can write: every reader and command of
 // g4motion (and the Python module, which calls the same readers) enforces these, each with a clear
 // message and exit status 2 (io::InputError, or io::SourceError for calc). They are the one place
-// the README's "Limits" table is taken from; tests/io/limits_test.cpp has a test per limit.
+// the "Limits" table of docs/limits.md is taken from; tests/io/limits_test.cpp has a test per
+// limit.
 #pragma once
 
 #include <cstddef>

@@ -87,7 +87,8 @@ class BezierMotion {
 
   /// S(t) as the Bernstein sum of eqs. (5)–(6) (Horner's rule in u/(1−u)). No heap.
   Pose<T> evaluate(const T& t) const {
-    return Pose<T>(motion_detail::bernstein_sum(scaled_.data(), degree(), local_parameter(t), true));
+    return Pose<T>(
+        motion_detail::bernstein_sum(scaled_.data(), degree(), local_parameter(t), true));
   }
   Pose<T> operator()(const T& t) const { return evaluate(t); }
 
@@ -117,7 +118,8 @@ class BezierMotion {
       for (int i = 0; i <= n - r; ++i) b[i] = motion_detail::combine(T(1), b[i + 1], T(-1), b[i]);
       factor = factor * T(n - r + 1) * inv_length_;
     }
-    return Pose<T>(motion_detail::bernstein_sum(b.data(), n - order, local_parameter(t), false)) * factor;
+    return Pose<T>(motion_detail::bernstein_sum(b.data(), n - order, local_parameter(t), false)) *
+           factor;
   }
 
   /// S, S' and S'' at t.
@@ -187,7 +189,8 @@ class BezierMotion {
   /// this motion there. Throws std::invalid_argument if t is not strictly inside the domain.
   std::pair<BezierMotion, BezierMotion> subdivide(const T& t) const {
     if (!(t > t0_ && t < t1_))
-      throw std::invalid_argument("BezierMotion::subdivide: the parameter must lie inside (t0, t1)");
+      throw std::invalid_argument(
+          "BezierMotion::subdivide: the parameter must lie inside (t0, t1)");
     const T u = local_parameter(t);
     const T v = T(1) - u;
     const int n = degree();

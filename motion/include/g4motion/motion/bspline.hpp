@@ -63,14 +63,16 @@ void bspline_basis(int degree, std::span<const T> knots, int span, const T& u, i
   motion_detail::check_degree(p, "bspline_basis");
   motion_detail::check_order(max_derivative, "bspline_basis");
   if (out.size() < static_cast<std::size_t>((max_derivative + 1) * (p + 1)))
-    throw std::invalid_argument("bspline_basis: the output holds fewer than (max_derivative+1)(degree+1) values");
+    throw std::invalid_argument(
+        "bspline_basis: the output holds fewer than (max_derivative+1)(degree+1) values");
   if (span < p || span + p >= static_cast<int>(knots.size()))
     throw std::invalid_argument("bspline_basis: span index out of range");
   constexpr int C = kMaxDegree + 1;
   T ndu[C][C];
   T left[C], right[C];
   T a[2][C];
-  for (int k = 0; k <= p; ++k) a[0][k] = a[1][k] = T(0);  // (also quiets GCC 12's -Wmaybe-uninitialized)
+  for (int k = 0; k <= p; ++k)
+    a[0][k] = a[1][k] = T(0);  // (also quiets GCC 12's -Wmaybe-uninitialized)
   ndu[0][0] = T(1);
   for (int j = 1; j <= p; ++j) {
     left[j] = u - knots[span + 1 - j];
@@ -84,7 +86,9 @@ void bspline_basis(int degree, std::span<const T> knots, int span, const T& u, i
     }
     ndu[j][j] = saved;
   }
-  const auto at = [&](int k, int j) -> T& { return out[static_cast<std::size_t>(k * (p + 1) + j)]; };
+  const auto at = [&](int k, int j) -> T& {
+    return out[static_cast<std::size_t>(k * (p + 1) + j)];
+  };
   for (int j = 0; j <= p; ++j) at(0, j) = ndu[j][p];
   const int n = std::min(max_derivative, p);
   for (int r = 0; r <= p; ++r) {
@@ -152,15 +156,17 @@ class BSplineMotion {
                                     std::to_string(i) + ")");
     }
     if (!(knots_[degree_] < knots_[m]))
-      throw std::invalid_argument("BSplineMotion: the domain [knots[degree], knots[poses]] is empty");
+      throw std::invalid_argument(
+          "BSplineMotion: the domain [knots[degree], knots[poses]] is empty");
     for (std::size_t i = 0; i < knots_.size();) {
       std::size_t j = i;
       while (j < knots_.size() && knots_[j] == knots_[i]) ++j;
       const int mult = static_cast<int>(j - i);
       const bool interior = knots_[i] > knots_[degree_] && knots_[i] < knots_[m];
       if (mult > degree_ + 1 || (interior && mult > degree_))
-        throw std::invalid_argument("BSplineMotion: knot " + std::to_string(i) + " has multiplicity " +
-                                    std::to_string(mult) + ", more than the degree allows");
+        throw std::invalid_argument("BSplineMotion: knot " + std::to_string(i) +
+                                    " has multiplicity " + std::to_string(mult) +
+                                    ", more than the degree allows");
       i = j;
     }
   }
@@ -170,12 +176,14 @@ class BSplineMotion {
                                        T t0 = T(0), T t1 = T(1)) {
     const int m = static_cast<int>(control_poses.size());
     if (m < degree + 1 || degree < 1)
-      throw std::invalid_argument("BSplineMotion::clamped_uniform: need degree ≥ 1 and ≥ degree + 1 poses");
+      throw std::invalid_argument(
+          "BSplineMotion::clamped_uniform: need degree ≥ 1 and ≥ degree + 1 poses");
     std::vector<T> knots;
     for (int i = 0; i <= degree; ++i) knots.push_back(t0);
     const int interior = m - degree - 1;
     for (int i = 1; i <= interior; ++i)
-      knots.push_back(t0 + (t1 - t0) * T(static_cast<double>(i) / static_cast<double>(interior + 1)));
+      knots.push_back(t0 +
+                      (t1 - t0) * T(static_cast<double>(i) / static_cast<double>(interior + 1)));
     for (int i = 0; i <= degree; ++i) knots.push_back(t1);
     return BSplineMotion(std::move(control_poses), std::move(knots), degree);
   }
@@ -186,7 +194,8 @@ class BSplineMotion {
   /// The domain [knots[d], knots[m]].
   T t0() const { return knots_[degree_]; }
   T t1() const { return knots_[poses_.size()]; }
-  /// True when the first and last degree + 1 knots coincide (the motion interpolates the end poses).
+  /// True when the first and last degree + 1 knots coincide (the motion interpolates the end
+  /// poses).
   bool is_clamped() const {
     const std::size_t m = poses_.size();
     for (int i = 0; i < degree_; ++i)
@@ -220,7 +229,8 @@ class BSplineMotion {
     const int k = span(t);
     const int d = degree_;
     T basis[(kMaxDegree + 1) * (kMaxDegree + 1)];
-    bspline_basis(d, std::span<const T>(knots_), k, t, order, std::span<T>(basis, (order + 1) * (d + 1)));
+    bspline_basis(d, std::span<const T>(knots_), k, t, order,
+                  std::span<T>(basis, (order + 1) * (d + 1)));
     Pose<T> s = Pose<T>::zero();
     for (int j = 0; j <= d; ++j) s += poses_[j + k - d] * basis[order * (d + 1) + j];
     return s;

@@ -104,7 +104,8 @@ concept Motion =
 /// map_control_poses(f) (invariance.hpp).
 template <class M>
 concept ControlPoseMotion =
-    Motion<M> && requires(const M& m, const motion_detail::PoseMapArchetype<typename M::Scalar>& f) {
+    Motion<M> &&
+    requires(const M& m, const motion_detail::PoseMapArchetype<typename M::Scalar>& f) {
       { m.map_control_poses(f) } -> std::same_as<M>;
     };
 

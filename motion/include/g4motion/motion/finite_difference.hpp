@@ -1,8 +1,8 @@
 // Finite-difference estimates of motion derivatives, to compare with the exact ones — and with
 // the procedure of Mullineux, Cripps & Cross (2018), Section 6: velocities of the body origin and
 // of the points at unit distance along the body axes, by differences with step h = 0.001, from
-// which Ω is derived. The conventions (conventions.md, "What cannot be reproduced") record that no such scheme
-// reproduces the printed tables exactly; exact derivatives do.
+// which Ω is derived. The conventions (conventions.md, "What cannot be reproduced") record that no
+// such scheme reproduces the printed tables exactly; exact derivatives do.
 #pragma once
 
 #include <stdexcept>
@@ -36,9 +36,11 @@ auto finite_difference(F&& f, const T& t, const T& h, FiniteDifference scheme) {
     case FiniteDifference::kCentral:
       return decltype(f(t))((f(t + h) - f(t - h)) * (T(1) / (T(2) * h)));
     case FiniteDifference::kForwardThreePoint:
-      return decltype(f(t))((f(t + h) * T(4) - f(t) * T(3) - f(t + T(2) * h)) * (T(1) / (T(2) * h)));
+      return decltype(f(t))((f(t + h) * T(4) - f(t) * T(3) - f(t + T(2) * h)) *
+                            (T(1) / (T(2) * h)));
     case FiniteDifference::kBackwardThreePoint:
-      return decltype(f(t))((f(t) * T(3) - f(t - h) * T(4) + f(t - T(2) * h)) * (T(1) / (T(2) * h)));
+      return decltype(f(t))((f(t) * T(3) - f(t - h) * T(4) + f(t - T(2) * h)) *
+                            (T(1) / (T(2) * h)));
   }
   throw std::invalid_argument("finite_difference: unknown scheme");
 }
@@ -55,8 +57,8 @@ auto second_difference(F&& f, const T& t, const T& h) {
 template <EvaluableMotion M, class T = typename M::Scalar>
 Vector3<T> fd_point_velocity(const M& m, const T& t, const Vector3<T>& x, const T& h,
                              FiniteDifference scheme) {
-  return finite_difference([&](const T& s) -> Vector3<T> { return m.evaluate(s).transform_point(x); },
-                           t, h, scheme);
+  return finite_difference(
+      [&](const T& s) -> Vector3<T> { return m.evaluate(s).transform_point(x); }, t, h, scheme);
 }
 
 /// Finite-difference dS/dt.

@@ -1,6 +1,6 @@
-// Frame changes. In this algebra S_A S_B applies S_A first (conventions.md), so a change of the world
-// frame — a fixed pose G applied after every pose — maps each control pose S_i to S_i G, and a
-// change of the body frame (G applied first) maps S_i to G S_i. The additive motions (Bézier,
+// Frame changes. In this algebra S_A S_B applies S_A first (conventions.md), so a change of the
+// world frame — a fixed pose G applied after every pose — maps each control pose S_i to S_i G, and
+// a change of the body frame (G applied first) maps S_i to G S_i. The additive motions (Bézier,
 // B-spline) are linear in the control poses, so S(t) ↦ S(t) G (resp. G S(t)) exactly for any G.
 // The slerp motion: with a unit G (ḠG = 1), (S_i G)‾(S_j G) = Ḡ(S̄_i S_j)G and
 // (ḠXG)^u = Ḡ X^u G, so each slerp, hence the whole tableau, transforms the same way.

@@ -1,6 +1,6 @@
 // A motion made of segments on consecutive parameter domains [t_0, t_1], [t_1, t_2], ...,
-// [t_{K−1}, t_K]: the shape of every piecewise comparison method of issue 8 (screw_bezier and
-// product_bezier of fitting/lie_methods.hpp: one cubic per pair of consecutive constrained poses).
+// [t_{K−1}, t_K]: the shape of every piecewise comparison method (screw_bezier and product_bezier
+// of fitting/lie_methods.hpp: one cubic per pair of consecutive constrained poses).
 //
 // PiecewiseMotion<Segment> models the Motion concept (concepts.hpp) whenever Segment does, and
 // ControlPoseMotion when Segment does (map_control_poses maps every segment). At a breakpoint t_k

@@ -23,7 +23,8 @@ class RationalBezierCurve {
  public:
   RationalBezierCurve(std::vector<Vector4<T>> control_points, T t0 = T(0), T t1 = T(1))
       : q_(std::move(control_points)), t0_(t0), t1_(t1) {
-    if (q_.size() < 2) throw std::invalid_argument("RationalBezierCurve: at least 2 control points");
+    if (q_.size() < 2)
+      throw std::invalid_argument("RationalBezierCurve: at least 2 control points");
     if (static_cast<int>(q_.size()) - 1 > 2 * kMaxDegree)
       throw std::invalid_argument("RationalBezierCurve: degree above 2·kMaxDegree");
     if (!(t1_ > t0_)) throw std::invalid_argument("RationalBezierCurve: the domain needs t1 > t0");
@@ -43,7 +44,9 @@ class RationalBezierCurve {
   /// Q(t) (homogeneous) by de Casteljau. No heap.
   Vector4<T> evaluate_homogeneous(const T& t) const { return hodograph_value(t, 0); }
   /// d^k Q/dt^k (homogeneous), through the hodograph.
-  Vector4<T> derivative_homogeneous(const T& t, int order) const { return hodograph_value(t, order); }
+  Vector4<T> derivative_homogeneous(const T& t, int order) const {
+    return hodograph_value(t, order);
+  }
   /// q(t) = Q(t)/W(t).
   Vector3<T> evaluate(const T& t) const {
     const Vector4<T> h = evaluate_homogeneous(t);
@@ -58,8 +61,8 @@ class RationalBezierCurve {
   /// Eq. (8): q'(t0) = (w(Q1)/w(Q0)) m (q1 − q0), divided by (t1 − t0) for the domain.
   Vector3<T> start_velocity() const {
     const int m = degree();
-    return (weight(1) / weight(0)) * T(m) * (cartesian_control_point(1) - cartesian_control_point(0)) /
-           (t1_ - t0_);
+    return (weight(1) / weight(0)) * T(m) *
+           (cartesian_control_point(1) - cartesian_control_point(0)) / (t1_ - t0_);
   }
   /// Eq. (9): q'(t1) = (w(Q_{m−1})/w(Q_m)) m (q_m − q_{m−1}), divided by (t1 − t0).
   Vector3<T> end_velocity() const {

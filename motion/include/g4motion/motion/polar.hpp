@@ -3,24 +3,11 @@
 // what the matrix methods share (matrix_blend.hpp: F = the Bernstein blend of rotations;
 // projected_hermite.hpp: F = A J, the Hermite interpolant weighted by the body's second moment).
 //
-// Polar decomposition. F = R P with R ∈ SO(3) and P symmetric: with the SVD F = U Σ Vᵀ,
-// R = U diag(1, 1, det UVᵀ) Vᵀ — the rotation nearest to F in the Frobenius norm (it maximizes
-// tr(Rᵀ F)) — and P = Rᵀ F (symmetrized against rounding). It is unique and smooth in F where the
-// two smallest eigenvalues of P have a positive sum, i.e. where (tr P)·1 − P is invertible.
-//
-// Derivatives, exact (no finite differences). Differentiating F = R P with R′ = R W (W skew, ω_b
-// its axial vector, the body angular velocity of R),
-//     Rᵀ F′ = W P + P′,   so   Rᵀ F′ − F′ᵀ R = W P + P W,   axial: ((tr P) 1 − P) ω_b,
-// and once more, with P′, P″ symmetric and W′ skew,
-//     Rᵀ F″ = (W′ + W²) P + 2 W P′ + P″,   so with M = Rᵀ F″ − W² P − 2 W P′ = W′ P + P″,
-//     M − Mᵀ = W′ P + P W′,   axial: ((tr P) 1 − P) axial(W′).
-// Both axial systems have the matrix (tr P) 1 − P, factorized once.
-//
-// Frame to pose. The pose of (R, p) (x ↦ R x + p) is from_quaternion_translation(q, p) (pose.hpp:
-// qa = conj(q), qd = qa·(p/2)), q the unit quaternion of R (Eigen's sign). With R′ = R W:
-// q′ = ½ q ω_b, q″ = ½ (q′ ω_b + q ω_b′) (x ↦ q x q*), qa′ = conj(q′), qa″ = conj(q″),
-// qd′ = qa′(p/2) + qa(p′/2), qd″ = qa″(p/2) + 2 qa′(p′/2) + qa(p″/2); S′ and S″ follow from the
-// linear map (qa, qd) ↦ S (Pose::from_quats).
+// Polar decomposition F = R P (R ∈ SO(3), P symmetric) by the SVD: R is the rotation nearest to F
+// in the Frobenius norm, smooth in F where (tr P)·1 − P is invertible. Its derivatives are exact:
+// from R′ = R W, the axial vectors of W and W′ solve ((tr P) 1 − P) x = axial(...) with one
+// factorization; the pose of the frame (R, p) and its S′, S″ follow through the quaternion of R.
+// The derivation is papers/mullineux2018/polar_derivatives.md.
 //
 // Scalar = double (the SVD). No heap allocation (fixed-size Eigen matrices).
 #pragma once
@@ -50,7 +37,8 @@ inline Matrix3<double> skew_matrix(const Vector3<double>& w) {
   return wx;
 }
 
-/// F = R P at one parameter and the derivatives of R (file comment).
+/// F = R P at one parameter and the derivatives of R (papers/mullineux2018/polar_derivatives.md,
+/// section 2).
 struct PolarDecomposition {
   Matrix3<double> rotation;         ///< R, the rotation nearest to F
   Matrix3<double> stretch;          ///< P = Rᵀ F, symmetric
@@ -96,18 +84,17 @@ inline PolarDecomposition polar_decomposition(const Matrix3<double>& f, const Ma
 }
 
 /// The unit pose of the frame x ↦ R x + p (the quaternion's sign is Eigen's).
-inline Pose<double> frame_pose(const Matrix3<double>& rotation, const Vector3<double>& translation) {
+inline Pose<double> frame_pose(const Matrix3<double>& rotation,
+                               const Vector3<double>& translation) {
   return Pose<double>::from_quaternion_translation(Eigen::Quaterniond(rotation), translation);
 }
 
 /// {S, S′, S″} of the frame (R, p) with body angular velocity ω_b (R′ = R [ω_b]×), its rate ω_b′,
-/// and p′, p″ (file comment).
-inline PoseDerivatives<double> frame_pose_derivatives(const Matrix3<double>& rotation,
-                                                      const Vector3<double>& omega_body,
-                                                      const Vector3<double>& omega_body_rate,
-                                                      const Vector3<double>& translation,
-                                                      const Vector3<double>& translation_rate,
-                                                      const Vector3<double>& translation_acceleration) {
+/// and p′, p″ (papers/mullineux2018/polar_derivatives.md, section 3).
+inline PoseDerivatives<double> frame_pose_derivatives(
+    const Matrix3<double>& rotation, const Vector3<double>& omega_body,
+    const Vector3<double>& omega_body_rate, const Vector3<double>& translation,
+    const Vector3<double>& translation_rate, const Vector3<double>& translation_acceleration) {
   PoseDerivatives<double> out;
   const Eigen::Quaterniond qe(rotation);
   out.pose = Pose<double>::from_quaternion_translation(qe, translation);
