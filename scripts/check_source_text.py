@@ -4,9 +4,9 @@ references to issue numbers, to the paper's errata file (the repository's statem
 papers/mullineux2018/conventions.md) or to files that do not exist, and no README sections by name
 (the manual is in docs/).
 
-Scans algebra, motion, fitting, io, experiments, tests and python/src (C++ and CMake files, and the
-Python and shell scripts of scripts/), or the files given as arguments. Prints one line per finding,
-path:line: what; exit status 1 when there is any.
+Scans algebra, motion, fitting, io, experiments, tests, python/src, python/g4motion, python/tests
+and scripts (C++, CMake, Python, shell and Markdown files), or the files given as arguments.
+Prints one line per finding, path:line: what; exit status 1 when there is any.
 """
 
 import pathlib
@@ -17,12 +17,13 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import check_docs_paths as docs  # noqa: E402  (the same path rules as the documentation check)
 
 ROOT = docs.ROOT
-DIRS = ("algebra", "motion", "fitting", "io", "experiments", "tests", "python/src", "scripts")
+DIRS = ("algebra", "motion", "fitting", "io", "experiments", "tests", "python/src", "scripts",
+        "python/g4motion", "python/tests")
 CXX = {".hpp", ".cpp", ".h"}
 SUFFIXES = CXX | {".txt", ".cmake", ".py", ".sh", ".md"}
 ISSUE_RE = re.compile(r"\bissues? [0-9]|\(issue|issues/|#[0-9]+\b(?!\s*[\"'>])", re.I)
 OUTPUT_NAMES = {"summary.md"}  # files the commands write, named in their comments
-README_RE = re.compile(r"README[ ,:]*[\"(“]|README's|see README|\(README\)")
+README_RE = re.compile(r"README[ ,:\\]*[\"(“]|README's|see README|\(README[:,)]")
 
 
 def column_limit():
