@@ -399,6 +399,75 @@ TEST(BSplineHermite, KnotsAreTheAveragesOfTheRepeatedParameters) {
   EXPECT_THROW(bspline_interpolation_knots(t, std::vector<int>{2, 1, 2}, 3), ConstraintError);
 }
 
+TEST(BSplineHermite, ClusteredParametersWithVelocitiesAreMet) {
+  // Degree 7 through parameters in clusters (0.894/0.912, 1.633/1.643, 2.174/2.175/2.183) with a
+  // velocity at every pose: a value row and a derivative row of nearly the same parameter make
+  // the pivots of elimination in order tiny, so the solve must interchange rows (partial
+  // pivoting). (1) The poses and velocities of a smooth motion, shifted in time by several
+  // offsets (consistent data: a well-posed system with a moderate solution): always met, to
+  // rounding. (2) Poses on a slow random walk with unrelated velocities (|v| ≲ 3, |Ω| ≲ 1.5):
+  // some are refused as too ill-conditioned for double precision (they need huge control poses),
+  // but at least three quarters are solved (39 of 40), and every solved one meets its poses to
+  // 1e-6 and velocities to 1e-5 (relative, the solver's own check being 1e-6 of its scale) by
+  // its exact kinematics. (Without row interchanges 8 of these 40 are solved.)
+  const std::vector<double> t{0, 0.894, 0.912, 1.633, 1.643, 2.174, 2.175, 2.183, 2.571};
+  const V3 r(0.6, -0.4, 0.9);
+  BSplineOptions opt;
+  opt.degree = 7;
+  opt.reference_point = r;
+  Worst smooth;
+  for (const double shift : {0.0, 0.25, 0.5, 1.0, 2.0}) {
+    std::vector<PoseConstraint> c;
+    for (const double tk : t) {
+      const PoseDerivatives<double> s = smooth_derivatives(tk + shift);
+      c.push_back(
+          {tk, s.pose,
+           Twist{point_velocity(s.pose, s.first, r), angular_velocity_world(s.pose, s.first)},
+           std::nullopt});
+    }
+    const std::string what = "shift " + std::to_string(shift);
+    try {
+      const Worst w = expect_meets(interpolate_bspline(c, opt), c, r, 1e-13, 1e-12, 1.0, what);
+      smooth.pose = std::max(smooth.pose, w.pose);
+      smooth.velocity = std::max(smooth.velocity, w.velocity);
+    } catch (const ConstraintError& e) {
+      ADD_FAILURE() << what << ": " << e.what();
+    }
+  }
+  Worst walk;
+  int solved = 0;
+  constexpr int kWalks = 40;
+  for (int seed = 0; seed < kWalks; ++seed) {
+    Rng rng(static_cast<std::uint64_t>(seed));
+    std::vector<Pose<double>> poses = test::random_poses(rng, static_cast<int>(t.size()), true);
+    for (std::size_t k = 1; k < poses.size(); ++k)
+      poses[k] = poses[k - 1] * test::random_pose<double>(rng, 0.3, -0.3, 0.3);
+    std::vector<PoseConstraint> c;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      c.push_back({t[k], poses[k],
+                   Twist{test::random_vector(rng, 3.0), test::random_vector(rng, 1.5)},
+                   std::nullopt});
+    std::optional<BSplineMotion<double>> m;
+    try {
+      m = interpolate_bspline(c, opt);
+    } catch (const ConstraintError& e) {
+      EXPECT_EQ(e.kind(), ConstraintError::Kind::singular) << "walk " << seed << ": " << e.what();
+      continue;
+    }
+    ++solved;
+    const Worst w = expect_meets(*m, c, r, 1e-6, 1e-5, 1.0, "walk " + std::to_string(seed));
+    walk.pose = std::max(walk.pose, w.pose);
+    walk.velocity = std::max(walk.velocity, w.velocity);
+  }
+  EXPECT_GE(solved, kWalks * 3 / 4);
+  RecordProperty("smooth_worst", sci(smooth.pose) + " " + sci(smooth.velocity));
+  RecordProperty("walks_solved", std::to_string(solved) + " of " + std::to_string(kWalks));
+  RecordProperty("walk_worst", sci(walk.pose) + " " + sci(walk.velocity));
+  std::printf("smooth worst %s %s; walks solved %d, worst %s %s\n", sci(smooth.pose).c_str(),
+              sci(smooth.velocity).c_str(), solved, sci(walk.pose).c_str(),
+              sci(walk.velocity).c_str());
+}
+
 TEST(BSplineHermite, TheBSplinesOwnRefusals) {
   using Kind = ConstraintError::Kind;
   Rng rng(31);

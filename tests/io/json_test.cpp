@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
 #include "g4motion/io/json.hpp"
 
@@ -60,6 +61,44 @@ TEST(ParseJson, DepthAndRangeAreChecked) {
   for (int i = 0; i < g4motion::io::kMaxJsonDepth; ++i) ok += "]";
   EXPECT_EQ(error_pointer(ok), "<none>");
   EXPECT_EQ(error_pointer(R"({"p": [0, 1e999]})"), "/p/1");
+}
+
+TEST(ParseJson, TheDepthLimitIsExactOnBalancedDocuments) {
+  // Balanced documents, so that only the nesting can refuse them: arrays and objects of exactly
+  // kMaxJsonDepth levels (the innermost holding a value) read back whole; one level more is the
+  // depth error at the pointer of the container that opens the extra level.
+  const int limit = g4motion::io::kMaxJsonDepth;
+  const auto arrays = [](int depth) {
+    return std::string(depth, '[') + "1" + std::string(depth, ']');
+  };
+  const auto objects = [](int depth) {
+    std::string text;
+    for (int i = 0; i < depth; ++i) text += "{\"k\": ";
+    return text + "1" + std::string(depth, '}');
+  };
+  const g4motion::io::Json a = parse_json(arrays(limit));
+  const g4motion::io::Json o = parse_json(objects(limit));
+  const g4motion::io::Json* inner = &a;
+  for (int i = 1; i < limit; ++i) inner = &(*inner)[0];
+  EXPECT_EQ(*inner, g4motion::io::Json::array({1}));
+  inner = &o;
+  for (int i = 1; i < limit; ++i) inner = &(*inner)["k"];
+  EXPECT_EQ((*inner)["k"], 1);
+  std::string array_pointer, object_pointer;
+  for (int i = 0; i < limit; ++i) array_pointer += "/0", object_pointer += "/k";
+  for (const auto& [text, pointer] : {std::pair{arrays(limit + 1), array_pointer},
+                                      std::pair{objects(limit + 1), object_pointer}}) {
+    try {
+      (void)parse_json(text);
+      ADD_FAILURE() << "a document nested " << limit + 1 << " levels deep was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.pointer(), pointer);
+      EXPECT_NE(
+          std::string(e.what()).find("nested more than " + std::to_string(limit) + " levels deep"),
+          std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 }  // namespace

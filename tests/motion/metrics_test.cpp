@@ -360,6 +360,37 @@ TEST(Metrics, MaxSpeedInClosedFormAndAgainstDenseGrids) {
   EXPECT_THROW(max_speed(line, V::Zero(), 0), std::invalid_argument);
 }
 
+TEST(Metrics, ExtremeSpeedsAtTheEndOfTheDomainAreFoundThere) {
+  // The grid includes t1: a speed that grows to the end is largest at t1 exactly (the refinement
+  // only approaches the end of its bracket). x(t): the cubic Bézier of 0, 1, 2.5, 4.5 along e1
+  // on [1, 3]: ẋ = 3(1 + u)/L, L = 2, largest 3 at t = 3.
+  std::vector<P> poses;
+  for (double x : {0.0, 1.0, 2.5, 4.5}) poses.push_back(P::translation(V(x, 0.0, 0.0)));
+  const BezierMotion<double> line(poses, 1.0, 3.0);
+  for (int samples : {1, 7, kExtremumSamples}) {
+    const Extremum<double> s = max_speed(line, V(0.3, 0.2, 0.1), samples);
+    EXPECT_EQ(s.t, 3.0) << samples;
+    EXPECT_NEAR(s.value, 3.0, 1e-14) << samples;
+  }
+  // A rotation about e3 through the angles 0, 0.1, 0.5, 1.5 (control poses R(a) of the cubic
+  // Bézier on [0, 1]): its angular speed, sampled densely, grows to the end; the largest is
+  // reported at t1 with the kinematics' value there.
+  std::vector<P> turns;
+  for (double a : {0.0, 0.1, 0.5, 1.5})
+    turns.push_back(P::from_position_axis_angle(V::Zero(), V(0, 0, 1), a));
+  const BezierMotion<double> turn(turns, 0.0, 1.0);
+  const V origin(0.0, 0.0, 0.0);
+  double previous = -1;
+  for (int i = 0; i <= 1000; ++i) {
+    const double w = kinematics(turn, i / 1000.0, origin).angular_velocity_world.norm();
+    ASSERT_GT(w, previous) << i;
+    previous = w;
+  }
+  const Extremum<double> w = max_angular_speed(turn);
+  EXPECT_EQ(w.t, 1.0);
+  EXPECT_NEAR(w.value, previous, 1e-14 * previous);
+}
+
 TEST(Metrics, ConstraintResidualsOnSampledAndPerturbedTargets) {
   test::Rng rng(7);
   const BezierMotion<double> m = random_bezier(rng, 5, 0.0, 2.0);
