@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <deque>
 #include <future>
 #include <iterator>
 #include <thread>
 #include <variant>
 
-#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "g4motion/io/errors.hpp"
@@ -142,13 +143,125 @@ constexpr const char* kCsvHeader =
 constexpr std::size_t kCsvFields = 1 + 8 + 3 * 3 + 2 + 3 + 3 + 3;
 static_assert(kCsvFields == 29);
 
-// One CSV row: every number in the shortest text that reads back as the same double (fmt's "{}",
-// compiled; formatted into a stack buffer, then appended at once).
-void append_csv_row(std::string& text, const MotionSample& s) {
-  char row[kCsvFields * 32];  // kCsvFields fields of at most 24 characters and a separator each
-  char* p = row;
+// ---- shortest round-trip numbers ------------------------------------------------------------
+//
+// A CSV number is the shortest decimal that reads back as the same double, laid out exactly as
+// fmt's "{}" lays it out (the format of every earlier output): the digits are fmt's own Dragonbox
+// decimal (fmt::detail::dragonbox, the internal API of fmt 9 that its "{}" calls: significand
+// without trailing zeros, exponent); fixed notation for decimal exponents in
+// [−4, 16), else d.ddde±XX (two exponent digits at least). fmt's general writer spends most of its
+// time on the layout (specs, grouping, a digit loop whose every step waits for the last); this one
+// writes the digits in independent 8-digit groups and the layout with fixed-size copies.
+
+constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324"
+    "25262728293031323334353637383940414243444546474849"
+    "50515253545556575859606162636465666768697071727374"
+    "75767778798081828384858687888990919293949596979899";
+
+// The 8 decimal digits of v < 10⁸, with leading zeros.
+inline void eight_digits(char* p, std::uint32_t v) {
+  const std::uint32_t hi = v / 10000, lo = v % 10000;
+  std::memcpy(p, kDigitPairs + 2 * (hi / 100), 2);
+  std::memcpy(p + 2, kDigitPairs + 2 * (hi % 100), 2);
+  std::memcpy(p + 4, kDigitPairs + 2 * (lo / 100), 2);
+  std::memcpy(p + 6, kDigitPairs + 2 * (lo % 100), 2);
+}
+
+// The number of decimal digits of 0 < v < 10¹⁸.
+inline int decimal_digits(std::uint64_t v) {
+  static constexpr std::uint64_t kPowers[] = {1ULL,
+                                              10ULL,
+                                              100ULL,
+                                              1000ULL,
+                                              10000ULL,
+                                              100000ULL,
+                                              1000000ULL,
+                                              10000000ULL,
+                                              100000000ULL,
+                                              1000000000ULL,
+                                              10000000000ULL,
+                                              100000000000ULL,
+                                              1000000000000ULL,
+                                              10000000000000ULL,
+                                              100000000000000ULL,
+                                              1000000000000000ULL,
+                                              10000000000000000ULL,
+                                              100000000000000000ULL,
+                                              1000000000000000000ULL};
+  const int guess = ((64 - __builtin_clzll(v)) * 1233) >> 12;  // ⌊log10⌋ or one more
+  return guess + 1 - (v < kPowers[guess]);
+}
+
+// Room a shortest_number needs at `p`: it keeps at most 24 characters, but its fixed-size copies
+// write up to 34 bytes.
+constexpr std::size_t kNumberRoom = 40;
+
+// Writes x (finite) as fmt::format("{}", x) does and returns the end; writes (not keeps) up to
+// kNumberRoom bytes.
+char* shortest_number(char* p, double x) {
+  if (std::signbit(x)) *p++ = '-';
+  if (x == 0) {
+    *p++ = '0';
+    return p;
+  }
+  const auto decimal = fmt::detail::dragonbox::to_decimal(std::abs(x));
+  const std::uint64_t significand = decimal.significand;  // at most 17 digits
+  const int n = decimal_digits(significand);
+  // The 17-digit text of the significand (leading zeros) in digits[0, 17); its n significant
+  // digits are d[0, n), followed by padding that the fixed-size copies may carry along.
+  char digits[40] = {};
+  digits[0] = static_cast<char>('0' + significand / 10000000000000000ULL);
+  eight_digits(digits + 1, static_cast<std::uint32_t>(significand / 100000000 % 100000000));
+  eight_digits(digits + 9, static_cast<std::uint32_t>(significand % 100000000));
+  const char* d = digits + (17 - n);
+  const int exponent = decimal.exponent;  // x = significand · 10^exponent
+  const int e10 = exponent + n - 1;       // x = d.ddd · 10^e10
+  if (e10 < -4 || e10 >= 16) {
+    *p = d[0];
+    if (n > 1) {
+      p[1] = '.';
+      std::memcpy(p + 2, d + 1, 16);
+      p += n + 1;
+    } else {
+      p += 1;
+    }
+    int e = e10;
+    *p++ = 'e';
+    *p++ = e < 0 ? '-' : '+';
+    if (e < 0) e = -e;
+    if (e >= 100) {
+      *p++ = static_cast<char>('0' + e / 100);
+      e %= 100;
+    }
+    std::memcpy(p, kDigitPairs + 2 * e, 2);
+    return p + 2;
+  }
+  if (exponent >= 0) {  // an integer: the digits, then `exponent` zeros (fewer than 16)
+    std::memcpy(p, d, 17);
+    std::memset(p + n, '0', 16);
+    return p + n + exponent;
+  }
+  if (e10 >= 0) {  // e10 + 1 integer digits, the point, the others
+    const int whole = e10 + 1;
+    std::memcpy(p, d, 17);
+    p[whole] = '.';
+    std::memcpy(p + whole + 1, d + whole, 16);
+    return p + n + 1;
+  }
+  // |x| < 1: "0.", −e10 − 1 zeros (at most 3), the digits.
+  std::memcpy(p, "0.000", 5);
+  p += 1 - e10;
+  std::memcpy(p, d, 17);
+  return p + n;
+}
+
+// One CSV row at p, its end returned: every number in the shortest text that reads back as the
+// same double (shortest_number). Writes (not keeps) up to kCsvRowRoom bytes.
+constexpr std::size_t kCsvRowRoom = kCsvFields * 25 + kNumberRoom;  // 24 characters and a comma
+char* csv_row(char* p, const MotionSample& s) {
   const auto number = [&](double x) {
-    p = fmt::format_to(p, FMT_COMPILE("{}"), x);
+    p = shortest_number(p, x);
     *p++ = ',';
   };
   number(s.t);
@@ -167,7 +280,12 @@ void append_csv_row(std::string& text, const MotionSample& s) {
     number(v->z());
   }
   p[-1] = '\n';
-  text.append(row, static_cast<std::size_t>(p - row));
+  return p;
+}
+
+void append_csv_row(std::string& text, const MotionSample& s) {
+  char row[kCsvRowRoom];
+  text.append(row, static_cast<std::size_t>(csv_row(row, s) - row));
 }
 
 void append_text(std::string& text, const MotionSample& s) {
@@ -230,22 +348,46 @@ void write_all(std::ostream& out, const std::string& text) {
   if (!out) throw IoError("cannot write the samples");
 }
 
-// Samples [begin, end) of `ts`, computed and, unless `format` is null, formatted.
-std::string sample_block(const AnyMotion& motion, double norm_scale, const SampleParameters& ts,
-                         const Vector3<double>& point, const SampleFormat* format, long long begin, long long end) {
+// The text of a block of samples, text[0, size): a buffer each block in flight reuses, so that
+// the text is written where it is formatted, into memory already touched.
+struct Block {
   std::string text;
-  if (format) text.reserve(static_cast<std::size_t>(end - begin) * (*format == SampleFormat::json ? 4096 : 768));
+  std::size_t size = 0;
+};
+
+// Samples [begin, end) of `ts` into `block`, computed and, unless `format` is null, formatted.
+void sample_block(Block& block, const AnyMotion& motion, double norm_scale,
+                  const SampleParameters& ts, const Vector3<double>& point,
+                  const SampleFormat* format, long long begin, long long end) {
+  const auto rows = static_cast<std::size_t>(end - begin);
+  if (format && *format == SampleFormat::csv) {
+    // A CSV row has at most kCsvFields · 25 characters: the rows go straight into the buffer.
+    if (block.text.size() < rows * kCsvRowRoom) block.text.resize(rows * kCsvRowRoom);
+    char* const start = block.text.data();
+    char* p = start;
+    for (long long i = begin; i < end; ++i)
+      p = csv_row(p, sample_motion(motion, ts[i], point, norm_scale));
+    block.size = static_cast<std::size_t>(p - start);
+    return;
+  }
+  block.text.clear();
+  if (format) block.text.reserve(rows * (*format == SampleFormat::json ? 4096 : 768));
   for (long long i = begin; i < end; ++i) {
     const MotionSample s = sample_motion(motion, ts[i], point, norm_scale);
-    if (format) append_sample(text, *format, s, i);
+    if (format) append_sample(block.text, *format, s, i);
   }
-  return text;
+  block.size = block.text.size();
+}
+
+void write_block(std::ostream& out, const Block& block) {
+  out.write(block.text.data(), static_cast<std::streamsize>(block.size));
+  if (!out) throw IoError("cannot write the samples");
 }
 
 // Computes (and formats) the samples in blocks of kBlockSamples, on `threads` threads (0: the
-// hardware's, at most 8) with at most 2·threads blocks in flight (memory independent of the number
-// of samples), and writes the blocks in order; the first failing sample in order is the error
-// reported.
+// hardware's, at most 8) with at most 2·threads blocks in flight, each in its own buffer (memory
+// independent of the number of samples), and writes the blocks in order; the first failing sample
+// in order is the error reported.
 constexpr long long kBlockSamples = 4096;
 
 void sample_in_blocks(std::ostream* out, const SampleFormat* format, const AnyMotion& motion,
@@ -253,24 +395,37 @@ void sample_in_blocks(std::ostream* out, const SampleFormat* format, const AnyMo
   const unsigned hardware = std::thread::hardware_concurrency();
   const std::size_t workers = threads > 0 ? static_cast<std::size_t>(std::min(threads, 8))
                                           : std::clamp<unsigned>(hardware, 1u, 8u);
-  std::deque<std::future<std::string>> in_flight;
   const double norm_scale = reference_norm(motion);  // O(control poses): once
+  if (workers == 1 || ts.size() <= kBlockSamples) {
+    Block block;
+    for (long long begin = 0; begin < ts.size(); begin += kBlockSamples) {
+      sample_block(block, motion, norm_scale, ts, point, format, begin,
+                   std::min(ts.size(), begin + kBlockSamples));
+      if (out) write_block(*out, block);
+    }
+    return;
+  }
+  // Block k is formatted into blocks[k mod 2·workers]: that buffer's previous block is the
+  // oldest in flight, written before block k starts. (The futures, whose destructors wait for
+  // their tasks, are declared after the buffers those tasks write, so destroyed before them.)
+  std::vector<Block> blocks(2 * workers);
+  std::deque<std::future<void>> in_flight;
+  std::size_t next = 0, oldest = 0;
   const auto take_front = [&] {
-    const std::string text = in_flight.front().get();
+    in_flight.front().get();
     in_flight.pop_front();
-    if (out) write_all(*out, text);
+    if (out) write_block(*out, blocks[oldest]);
+    oldest = (oldest + 1) % blocks.size();
   };
   for (long long begin = 0; begin < ts.size(); begin += kBlockSamples) {
     const long long end = std::min(ts.size(), begin + kBlockSamples);
-    if (workers == 1 || ts.size() <= kBlockSamples) {
-      const std::string text = sample_block(motion, norm_scale, ts, point, format, begin, end);
-      if (out) write_all(*out, text);
-      continue;
-    }
-    if (in_flight.size() >= 2 * workers) take_front();
-    in_flight.push_back(std::async(std::launch::async, [&motion, norm_scale, &ts, &point, format, begin, end] {
-      return sample_block(motion, norm_scale, ts, point, format, begin, end);
-    }));
+    if (in_flight.size() >= blocks.size()) take_front();
+    Block* block = &blocks[next];
+    next = (next + 1) % blocks.size();
+    in_flight.push_back(std::async(
+        std::launch::async, [block, &motion, norm_scale, &ts, &point, format, begin, end] {
+          sample_block(*block, motion, norm_scale, ts, point, format, begin, end);
+        }));
   }
   while (!in_flight.empty()) take_front();
 }

@@ -6,9 +6,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <variant>
@@ -108,6 +112,72 @@ TEST(SampleWriter, CsvRowsAreFullPrecisionShortestNumbers) {
   EXPECT_EQ(back[25], 4.9406564584124654e-324);
   EXPECT_EQ(back[26], -1.7976931348623157e308);
   EXPECT_EQ(back[28], -1.0000000000000002e-300);
+}
+
+TEST(SampleWriter, CsvNumbersAreFmtsShortestTextOfEveryKindOfDouble) {
+  // The CSV writer's own shortest formatting against fmt's run-time "{}" (what every earlier
+  // output printed) field by field: random bit patterns (every exponent, subnormals), d-digit
+  // significands for d = 1..17 at decimal exponents across the fixed/exponent switch (−5, −4,
+  // 15, 16) and the three-digit exponents, powers of ten and their neighbours, both signs.
+  std::vector<double> xs{0.0,   5e-324, 2.2250738585072014e-308, 1.7976931348623157e308,
+                         1e100, 1e-100};
+  test::Rng rng(2026);
+  std::uniform_int_distribution<std::uint64_t> bits;
+  for (int i = 0; i < 100000; ++i) {
+    const std::uint64_t b = bits(rng);
+    double x;
+    std::memcpy(&x, &b, sizeof x);
+    if (std::isfinite(x)) xs.push_back(x);
+  }
+  for (int d = 1; d <= 17; ++d) {
+    std::uniform_int_distribution<std::uint64_t> digits(
+        1, static_cast<std::uint64_t>(std::pow(10.0, d)) - 1);
+    for (int e = -30; e <= 30; ++e)
+      for (int k = 0; k < 8; ++k)
+        xs.push_back(static_cast<double>(digits(rng)) * std::pow(10.0, e - d));
+  }
+  for (int e = -320; e <= 308; ++e) {
+    const double p = std::pow(10.0, e);
+    xs.insert(xs.end(), {p, std::nextafter(p, 0.0), std::nextafter(p, 2 * p)});
+  }
+  const std::size_t base = xs.size();
+  for (std::size_t i = 0; i < base; ++i) xs.push_back(-xs[i]);
+  // 28 numbers a row (the 29th field is axis_defined).
+  std::vector<MotionSample> rows;
+  for (std::size_t i = 0; i + 28 <= xs.size(); i += 28) {
+    const double* x = &xs[i];
+    rows.push_back({x[0], Pose<double>(x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]),
+                    Vector3<double>(x[9], x[10], x[11]), Vector3<double>(x[12], x[13], x[14]),
+                    Vector3<double>(x[15], x[16], x[17]), Vector3<double>(x[18], x[19], x[20]),
+                    x[21], true, Vector3<double>(x[22], x[23], x[24]),
+                    Vector3<double>(x[25], x[26], x[27])});
+  }
+  const std::string csv = samples_csv(rows);
+  std::istringstream lines(csv.substr(csv.find('\n') + 1));
+  std::string line;
+  std::size_t row = 0, mismatches = 0;
+  while (std::getline(lines, line)) {
+    ASSERT_LT(row, rows.size());
+    std::istringstream fields(line);
+    std::string field;
+    std::vector<std::string> got;
+    while (std::getline(fields, field, ',')) got.push_back(field);
+    ASSERT_EQ(got.size(), 29u) << line;
+    got.erase(got.begin() + 18);  // axis_defined
+    const double* x = &xs[28 * row];
+    // The CSV's column order: t, pose, position, velocity, axis, angle, Ω, acceleration, dΩ/dt.
+    const int order[28] = {0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13,
+                           14, 15, 16, 17, 21, 18, 19, 20, 22, 23, 24, 25, 26, 27};
+    for (int f = 0; f < 28; ++f) {
+      const double want = x[order[f]];
+      if (got[static_cast<std::size_t>(f)] != fmt::format("{}", want) && ++mismatches <= 10)
+        ADD_FAILURE() << got[static_cast<std::size_t>(f)] << " for " << fmt::format("{}", want);
+      EXPECT_EQ(std::strtod(got[static_cast<std::size_t>(f)].c_str(), nullptr), want);
+    }
+    ++row;
+  }
+  EXPECT_EQ(row, rows.size());
+  EXPECT_EQ(mismatches, 0u) << "of " << 28 * rows.size();
 }
 
 TEST(SampleMotion, AccelerationsAreTheExactKinematics) {
