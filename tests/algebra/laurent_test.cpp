@@ -312,4 +312,44 @@ TYPED_TEST(LaurentTest, CastAndTruncate) {
   EXPECT_EQ(q, Laurent<cpp_rational>(cpp_rational(1, 2)));
 }
 
+TYPED_TEST(LaurentTest, AddMonomialIsAddingTheOneTermSeries) {
+  // x.add_monomial(v, p) against x += monomial(v, p), the general sum (equal as series: the same
+  // terms, trimmed, and the same precision): at every power from far below the known terms to far
+  // above them (inside, just below, just above, with a gap, at and beyond the precision), with
+  // coefficients that cancel a lowest, a highest or an inner term, and zero; from the exact zero, a
+  // zero known modulo O(ε³), exact polynomials (one with an inner zero) and a truncated one.
+  using T = TypeParam;
+  using L = Laurent<T>;
+  const std::vector<L> bases{L(),
+                             L::big_o(3),
+                             this->mono(5, 0),
+                             this->poly(-2, {3, 0, -1, 4}),
+                             this->poly(1, {2, 7}) + L::big_o(4),
+                             this->poly(-1, {1, 1, 1}) + L::big_o(2)};
+  int checked = 0;
+  for (const L& base : bases) {
+    for (int power = -7; power <= 7; ++power) {
+      std::vector<T> values{T(0), T(1), T(-3)};
+      if (base.coefficient(power) != T(0)) values.push_back(-base.coefficient(power));
+      for (const T& v : values) {
+        L a = base, b = base;
+        a.add_monomial(v, power);
+        b += L::monomial(v, power);
+        EXPECT_EQ(a, b) << a.to_string() << " vs " << b.to_string() << " adding " << v << " at "
+                        << power << " to " << base.to_string();
+        // A second term on top of the first (the storage after one addition grows again).
+        a.add_monomial(T(2), power - 3);
+        b += L::monomial(T(2), power - 3);
+        EXPECT_EQ(a, b) << base.to_string() << " + " << v << " at " << power;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 6 * 15 * 3);
+  // Cancelling the only term of an exact monomial leaves the exact zero.
+  L one = this->mono(4, 2);
+  one.add_monomial(T(-4), 2);
+  EXPECT_TRUE(one.is_exact_zero());
+}
+
 }  // namespace
