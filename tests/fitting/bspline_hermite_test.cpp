@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "g4motion/fitting/end_construction.hpp"
 #include "g4motion/fitting/interpolation.hpp"
 #include "g4motion/motion/bspline.hpp"
 #include "g4motion/motion/dual.hpp"
@@ -466,6 +467,30 @@ TEST(BSplineHermite, ClusteredParametersWithVelocitiesAreMet) {
   std::printf("smooth worst %s %s; walks solved %d, worst %s %s\n", sci(smooth.pose).c_str(),
               sci(smooth.velocity).c_str(), solved, sci(walk.pose).c_str(),
               sci(walk.velocity).c_str());
+}
+
+TEST(BSplineHermite, TheDefaultDegreeSkipsADegreeWhoseEndBoundIsMetWithEquality) {
+  // Theorem 5.1 needs |Ω| < 2m at an end (m the end rate of the degree's knots): at |Ω| = 2m
+  // exactly no unit P1 exists. Parameters 0, 0.9, 0.95, 1 give the start rates 4.86 at degree 3
+  // and 5.61 at degree 4 (bspline_end_rates of bspline_interpolation_knots); a start |Ω| of
+  // exactly twice the degree-3 rate is then met at degree 4 by the default degree search.
+  const std::vector<double> t{0, 0.9, 0.95, 1};
+  const EndRates r3 = bspline_end_rates(3, bspline_interpolation_knots(t, 3));
+  const EndRates r4 = bspline_end_rates(4, bspline_interpolation_knots(t, 4));
+  ASSERT_LT(r3.start, r4.start);
+  Rng rng(41);
+  const std::vector<Pose<double>> poses = test::random_poses(rng, 4, true);
+  const Twist start{V3(0.5, -0.2, 0.1), V3(0.0, 2 * r3.start, 0.0)};
+  const Twist end{V3(0.1, 0.3, -0.2), V3(0.2, 0.1, 0.0)};
+  const BSplineMotion<double> m = interpolate_bspline(t, poses, start, end, BSplineOptions{});
+  EXPECT_EQ(m.degree(), 4);
+  const Kinematics<double> k = kinematics(m, 0.0, V3(0, 0, 0));
+  EXPECT_LT(rel(k.angular_velocity_world, start.angular_velocity), 1e-12);
+  EXPECT_LT(rel(k.velocity, start.velocity), 1e-12);
+  // Asked for degree 3, the same velocities are refused: the bound is strict.
+  BSplineOptions three;
+  three.degree = 3;
+  EXPECT_THROW(interpolate_bspline(t, poses, start, end, three), ConstraintError);
 }
 
 TEST(BSplineHermite, TheBSplinesOwnRefusals) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <random>
 
@@ -445,6 +446,58 @@ TEST(InterpolateWithAccelerations, ErrorsNameWhatIsWrong) {
     o.degree.reset();
     EXPECT_EQ(interpolate_bezier(c, o).degree(), e.suggested_degree());
   }
+}
+
+TEST(InterpolateWithAccelerations, ANonFiniteComponentOfEitherAccelerationIsRefused) {
+  // Each of the two vectors of an acceleration is checked, whichever is not finite.
+  test::Rng rng(43);
+  const std::vector<PoseConstraint> c = two_pose_problem(rng, 0.0, 1.0);
+  for (const bool angular : {false, true}) {
+    for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+      std::vector<PoseConstraint> b = c;
+      (angular ? b[1].rate->angular_acceleration : b[1].rate->acceleration).y() = bad;
+      try {
+        interpolate_bezier(b);
+        ADD_FAILURE() << "accepted " << bad
+                      << (angular ? " in angular_acceleration" : " in acceleration");
+      } catch (const ConstraintError& e) {
+        EXPECT_EQ(e.kind(), ConstraintError::Kind::invalid);
+        EXPECT_EQ(e.index(), std::optional<std::size_t>(1));
+        EXPECT_NE(std::string(e.what()).find("acceleration is not finite"), std::string::npos)
+            << e.what();
+      }
+    }
+  }
+}
+
+TEST(InterpolateWithAccelerations, TheDefaultDegreeSearchReachesTheLargestDegree) {
+  // A start angular acceleration (no start velocity) between the largest that degree
+  // kMaxDegree − 1 meets with a unit S2 and the largest that kMaxDegree meets (bisection on
+  // end_accelerations_feasible): the default degree is kMaxDegree, and the motion meets it by its
+  // exact kinematics.
+  test::Rng rng(47);
+  std::vector<PoseConstraint> c = two_pose_problem(rng, 0.0, 1.0);
+  c[0].twist = Twist{};
+  const auto with = [&](double s) {
+    std::vector<PoseConstraint> k = c;
+    k[0].rate = TwistRate{V3::Zero(), V3(0, 0, s)};
+    return k;
+  };
+  double lo = 0, hi = 1;
+  while (end_accelerations_feasible(with(hi), kMaxDegree - 1, {})) hi *= 2;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = (lo + hi) / 2;
+    (end_accelerations_feasible(with(mid), kMaxDegree - 1, {}) ? lo : hi) = mid;
+  }
+  const std::vector<PoseConstraint> k = with(hi);
+  ASSERT_FALSE(end_accelerations_feasible(k, kMaxDegree - 1, {}));
+  ASSERT_TRUE(end_accelerations_feasible(k, kMaxDegree, {}));
+  EXPECT_EQ(minimal_bezier_degree(k, {}), kMaxDegree);
+  const BezierMotion<double> m = interpolate_bezier(k);
+  EXPECT_EQ(m.degree(), kMaxDegree);
+  const Kinematics<double> kin = kinematics(m, 0.0, V3(0, 0, 0));
+  EXPECT_LT((kin.angular_acceleration_world - k[0].rate->angular_acceleration).norm(), 1e-8 * hi);
+  EXPECT_LT(kin.angular_velocity_world.norm(), 1e-8);
 }
 
 }  // namespace

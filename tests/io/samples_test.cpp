@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -231,6 +232,68 @@ TEST(SampleMotion, AnAccelerationBeyondDoubleIsAnError) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), "the motion overflows or is undefined at t = 0");
   }
+}
+
+TEST(SampleMotion, NoFieldIsANegativeZero) {
+  // sample_from_kinematics turns every −0 into +0, the accelerations included, so that no output
+  // prints "-0": kinematics with a negative zero in every vector and the angle.
+  const AnyMotion m = random_motion();
+  Kinematics<double> k =
+      kinematics(std::get<BezierMotion<double>>(m), 0.7, Vector3<double>(0.5, -1, 2));
+  const Vector3<double> minus_zero(-0.0, -0.0, -0.0);
+  k.pose[0] = 1.0;
+  for (int i = 1; i < 8; ++i) k.pose[i] = -0.0;
+  k.position = k.velocity = k.acceleration = minus_zero;
+  k.axis_angle.axis = k.angular_velocity_world = k.angular_acceleration_world = minus_zero;
+  k.axis_angle.angle = -0.0;
+  const MotionSample s = sample_from_kinematics(k, -0.0);
+  EXPECT_FALSE(std::signbit(s.t));
+  EXPECT_FALSE(std::signbit(s.angle));
+  for (int i = 1; i < 8; ++i) EXPECT_FALSE(std::signbit(s.pose[i])) << i;
+  for (const Vector3<double>* v : {&s.position, &s.velocity, &s.axis, &s.angular_velocity,
+                                   &s.acceleration, &s.angular_acceleration})
+    for (int i = 0; i < 3; ++i) EXPECT_FALSE(std::signbit((*v)[i])) << i;
+  EXPECT_EQ(samples_csv({s}).find("-0"), std::string::npos) << samples_csv({s});
+}
+
+TEST(SampleMotion, AnAngularAccelerationBeyondDoubleIsAnError) {
+  // Each vector is checked on its own: an angular acceleration that overflows, with every other
+  // field finite, is the overflow error naming t (not an "inf" in the output).
+  const AnyMotion m = random_motion();
+  const Kinematics<double> k =
+      kinematics(std::get<BezierMotion<double>>(m), 0.7, Vector3<double>(0.5, -1, 2));
+  EXPECT_NO_THROW(sample_from_kinematics(k, 0.7));
+  for (const double bad : {std::numeric_limits<double>::infinity(), std::nan("")}) {
+    Kinematics<double> b = k;
+    b.angular_acceleration_world.z() = bad;
+    try {
+      sample_from_kinematics(b, 0.7);
+      ADD_FAILURE() << "accepted an angular acceleration of " << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("overflows or is undefined at t = 0.7"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+TEST(SampleWriter, ManyBlocksOnSeveralThreadsAreWrittenInOrder) {
+  // More blocks than the 2·threads buffers in flight (9 blocks of 4096 and a partial one): every
+  // buffer is reused several times, and the output is still the whole-vector CSV and JSON.
+  const AnyMotion m = random_motion();
+  const Vector3<double> point(0.5, -1, 2);
+  const SampleParameters ts = SampleParameters::uniform(0.0, 2.0, 9 * 4096 + 17);
+  std::vector<MotionSample> all;
+  for (long long i = 0; i < ts.size(); ++i) all.push_back(sample_motion(m, ts[i], point));
+  const std::string csv = samples_csv(all);
+  for (const int threads : {1, 2, 3}) {
+    std::ostringstream out;
+    write_samples(out, SampleFormat::csv, m, ts, point, threads);
+    EXPECT_TRUE(out.str() == csv) << threads << " threads";
+  }
+  std::ostringstream json;
+  write_samples(json, SampleFormat::json, m, ts, point, 2);
+  EXPECT_TRUE(json.str() == samples_json(all).dump(2) + "\n");
 }
 
 TEST(SampleParameters, UniformIsComputedOneAtATime) {
