@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "g4motion/experiments/compare.hpp"
+#include "g4motion/experiments/compare_output.hpp"
 
 namespace g4motion::experiments {
 namespace {
