@@ -7,12 +7,14 @@
 // polynomial has N = kExact. Arithmetic on exact operands is exact (no term is ever dropped);
 // inverse, division and square root are computed to a requested absolute precision N.
 //
-// Storage is dense from the valuation in an inline small buffer (no heap allocation for series of up
-// to 2 terms over double — a Laurent<double> is 32 bytes — or 4 terms over other coefficient types),
-// and leading/trailing zero terms are always trimmed, so valuation() is the true valuation of the
-// known part. The storage is private: other types read series through dense_coefficients() and
-// build them with monomial() and assign_exact(); the vector kernels of the multivector product go
-// through the bulk members gather_exact_monomials() and assign_exact_monomial_pairs().
+// Storage is dense from the valuation in an inline small buffer (detail/kernels/small_vector.hpp;
+// no heap allocation for series of up to 2 terms over double — a Laurent<double> is 32 bytes — or
+// 4 terms over other coefficient types), and leading/trailing zero terms are always trimmed, so
+// valuation() is the true valuation of the known part. The storage is private: other types read
+// series through dense_coefficients() and build them with monomial() and assign_exact(); the vector
+// kernels of the multivector product go through the bulk members gather_exact_monomials() and
+// assign_exact_monomial_pairs(), whose vector versions (detail/kernels/series_records.hpp) see a
+// series only as a 32-byte record.
 //
 // Works for T = double, boost::multiprecision::cpp_bin_float_50 and cpp_rational (and any field type
 // with the usual arithmetic, comparisons with 0, and sqrt found by ADL for floating types).
@@ -37,14 +39,11 @@
 #include <utility>
 #include <vector>
 
-#include <boost/container/small_vector.hpp>
 #include <boost/multiprecision/number.hpp>
 
+#include "g4motion/algebra/detail/kernels/series_records.hpp"
+#include "g4motion/algebra/detail/kernels/small_vector.hpp"
 #include "g4motion/algebra/instruction_set.hpp"
-
-#if G4MOTION_HAVE_VECTOR_EXTENSIONS
-#include <immintrin.h>
-#endif
 
 namespace g4motion {
 
@@ -143,183 +142,6 @@ inline std::string epsilon_power(int p) {
   return cat({"ε", superscript(p)});
 }
 
-// Inline small-buffer storage for trivially copyable coefficients (double, float): N elements in
-// place, heap only beyond that. Implements the subset of the vector interface Laurent uses; other
-// coefficient types use boost::container::small_vector. Compact: the inline elements share their
-// storage with the heap pointer (the heap is in use exactly when capacity > N), and size and
-// capacity are 32-bit, so that a Laurent<double> with N = 2 is 32 bytes.
-template <class T, std::size_t N>
-class TrivialSmallVector {
-  static_assert(std::is_trivially_copyable_v<T>);
-  static_assert(N >= 1 && N < (std::size_t{1} << 31));
-
- public:
-  using value_type = T;
-  using iterator = T*;
-  using const_iterator = const T*;
-  static constexpr std::size_t kInlineCapacity = N;
-
-  TrivialSmallVector() noexcept {}
-  TrivialSmallVector(const TrivialSmallVector& o) { copy_from(o); }
-  TrivialSmallVector(TrivialSmallVector&& o) noexcept { move_from(o); }
-  TrivialSmallVector& operator=(const TrivialSmallVector& o) {
-    if (this != &o) {
-      size_ = 0;
-      reserve(o.size_);
-      std::memcpy(data(), o.data(), o.size_ * sizeof(T));
-      size_ = o.size_;
-    }
-    return *this;
-  }
-  TrivialSmallVector& operator=(TrivialSmallVector&& o) noexcept {
-    if (this != &o) {
-      release();
-      move_from(o);
-    }
-    return *this;
-  }
-  ~TrivialSmallVector() {
-    if (on_heap()) ::operator delete(store_.heap);
-  }
-
-  bool on_heap() const { return cap_ > N; }
-  // Whether size and capacity sit at these byte offsets (Laurent's vectorized bulk conversions).
-  static constexpr bool layout_is(std::size_t size_offset, std::size_t capacity_offset) {
-    return offsetof(TrivialSmallVector, store_) == 0 && offsetof(TrivialSmallVector, size_) == size_offset &&
-           offsetof(TrivialSmallVector, cap_) == capacity_offset;
-  }
-  T* data() { return on_heap() ? store_.heap : store_.inline_elements; }
-  const T* data() const { return on_heap() ? store_.heap : store_.inline_elements; }
-  std::size_t size() const { return size_; }
-  std::size_t capacity() const { return cap_; }
-  bool empty() const { return size_ == 0; }
-  T& operator[](std::size_t i) { return data()[i]; }
-  const T& operator[](std::size_t i) const { return data()[i]; }
-  T& front() { return data()[0]; }
-  const T& front() const { return data()[0]; }
-  T& back() { return data()[size_ - 1]; }
-  const T& back() const { return data()[size_ - 1]; }
-  T* begin() { return data(); }
-  T* end() { return data() + size_; }
-  const T* begin() const { return data(); }
-  const T* end() const { return data() + size_; }
-
-  void reserve(std::size_t n) {
-    if (n <= cap_) return;
-    if (n > kMaxSize) throw std::length_error("Laurent: too many coefficients");
-    const std::size_t cap = std::min<std::size_t>(std::max<std::size_t>(n, 2 * std::size_t{cap_}), kMaxSize);
-    T* p = static_cast<T*>(::operator new(cap * sizeof(T)));
-    std::memcpy(p, data(), size_ * sizeof(T));
-    if (on_heap()) ::operator delete(store_.heap);
-    store_.heap = p;
-    cap_ = static_cast<std::uint32_t>(cap);
-  }
-  void clear() { size_ = 0; }
-  void push_back(const T& v) {
-    if (size_ == cap_) {
-      const T copy = v;
-      reserve(std::size_t{size_} + 1);
-      data()[size_++] = copy;
-      return;
-    }
-    data()[size_++] = v;
-  }
-  void pop_back() { --size_; }
-  // For Laurent's bulk conversions: the first inline element if the vector holds elements, else 0
-  // (for a vector on the heap the value is meaningless; callers check on_heap()). No branch.
-  T inline_front_or_zero() const noexcept {
-    T x;
-    std::memcpy(&x, &store_, sizeof x);  // the union's bytes: no inactive member is read
-    return size_ != 0 ? x : T(0);
-  }
-  // Become the n <= 2 <= N inline elements first, second (second is stored even if n < 2).
-  // Requires !on_heap().
-  void assign_inline_pair(const T& first, const T& second, std::uint32_t n) noexcept
-    requires(N >= 2)
-  {
-    store_.inline_elements[0] = first;
-    store_.inline_elements[1] = second;
-    size_ = n;
-  }
-  void resize(std::size_t n, const T& v = T()) {
-    reserve(n);
-    for (std::size_t i = size_; i < n; ++i) data()[i] = v;
-    size_ = static_cast<std::uint32_t>(n);
-  }
-  void assign(std::size_t n, const T& v) {
-    size_ = 0;
-    resize(n, v);
-  }
-  void assign(const T* first, const T* last) {
-    const std::size_t n = static_cast<std::size_t>(last - first);
-    if (n <= N && !on_heap()) [[likely]] {  // inline: a fixed trip count, no call to memcpy
-      for (std::size_t i = 0; i < N; ++i) {
-        if (i < n) store_.inline_elements[i] = first[i];
-      }
-      size_ = static_cast<std::uint32_t>(n);
-      return;
-    }
-    size_ = 0;
-    reserve(n);
-    std::memcpy(data(), first, n * sizeof(T));
-    size_ = static_cast<std::uint32_t>(n);
-  }
-  // Insert n copies of v (or one v) at the front.
-  void insert(T* pos, std::size_t n, const T& v) {
-    const std::size_t at = static_cast<std::size_t>(pos - data());
-    const T copy = v;
-    reserve(std::size_t{size_} + n);
-    T* d = data();
-    std::memmove(d + at + n, d + at, (size_ - at) * sizeof(T));
-    for (std::size_t i = 0; i < n; ++i) d[at + i] = copy;
-    size_ += static_cast<std::uint32_t>(n);
-  }
-  void insert(T* pos, const T& v) { insert(pos, 1, v); }
-  void erase(T* first, T* last) {
-    T* d = data();
-    std::memmove(first, last, static_cast<std::size_t>(d + size_ - last) * sizeof(T));
-    size_ -= static_cast<std::uint32_t>(last - first);
-  }
-
- private:
-  static constexpr std::size_t kMaxSize = std::numeric_limits<std::uint32_t>::max() / 2;
-  void release() {
-    if (on_heap()) ::operator delete(store_.heap);
-    store_.heap = nullptr;
-    cap_ = N;
-    size_ = 0;
-  }
-  void copy_from(const TrivialSmallVector& o) {
-    reserve(o.size_);
-    std::memcpy(data(), o.data(), o.size_ * sizeof(T));
-    size_ = o.size_;
-  }
-  void move_from(TrivialSmallVector& o) {
-    if (o.on_heap()) {
-      store_.heap = o.store_.heap;
-      cap_ = o.cap_;
-      size_ = o.size_;
-      o.store_.heap = nullptr;
-      o.cap_ = N;
-      o.size_ = 0;
-    } else {
-      std::memcpy(store_.inline_elements, o.store_.inline_elements, o.size_ * sizeof(T));
-      size_ = o.size_;
-    }
-  }
-
-  union Store {
-    T inline_elements[N];
-    T* heap;
-  } store_{};  // zero-initialized, so that no byte of a fresh vector is indeterminate
-  std::uint32_t size_ = 0;
-  std::uint32_t cap_ = N;
-};
-
-template <class T, std::size_t N>
-using SmallVector = std::conditional_t<std::is_trivially_copyable_v<T>, TrivialSmallVector<T, N>,
-                                       boost::container::small_vector<T, N>>;
-
 }  // namespace laurent_detail
 
 template <class T>
@@ -374,7 +196,7 @@ class Laurent {
     return r;
   }
 
-  // ---- bulk conversion, the interface of the vector kernels ----------------------------------------
+  // ---- bulk conversion, the interface of the vector kernels -------------------------------------
   // The all-monomial multivector products (multivector.hpp, detail/kernels/monomial_product.hpp)
   // read and write the series of their operands and result through these two members only, in the
   // kernels' plain arrays; how a series is stored stays this class's business. For trivially
@@ -391,18 +213,20 @@ class Laurent {
   // valuations 0–15), as the AVX-512 kernel then loads them; with AVX2 one 32-byte vector per
   // series is read and the arrays are written as 32-byte vectors, as the AVX2 kernel loads them.
   template <std::size_t N>
-  static bool gather_exact_monomials(std::span<const Laurent, N> series, int* valuations, T* coefficients,
-                                     std::uint32_t& present, int& lowest, int& highest,
-                                     [[maybe_unused]] InstructionSet isa = InstructionSet::generic)
+  static bool gather_exact_monomials(
+      std::span<const Laurent, N> series, int* valuations, T* coefficients, std::uint32_t& present,
+      int& lowest, int& highest, [[maybe_unused]] InstructionSet isa = InstructionSet::generic)
     requires(std::is_trivially_copyable_v<T> && N <= 32)
   {
 #if G4MOTION_HAVE_VECTOR_EXTENSIONS
     if constexpr (std::is_same_v<T, double> && N == 16) {
       if (isa == InstructionSet::avx512) {
-        return gather_exact_monomials_avx512(series.data(), valuations, coefficients, present, lowest, highest);
+        return detail::kernels::gather_monomial_records_avx512(
+            record_bytes(series.data()), valuations, coefficients, present, lowest, highest);
       }
       if (isa == InstructionSet::avx2_fma) {
-        return gather_exact_monomials_avx2(series.data(), valuations, coefficients, present, lowest, highest);
+        return detail::kernels::gather_monomial_records_avx2(
+            record_bytes(series.data()), valuations, coefficients, present, lowest, highest);
       }
     }
 #endif
@@ -434,9 +258,9 @@ class Laurent {
   // stored as given, not trimmed); every entry of both arrays is read.
   // `isa` as for gather_exact_monomials; with AVX-512 or AVX2 the arrays are read as whole vectors.
   template <std::size_t N>
-  G4MOTION_DETAIL_INLINE_DISPATCH static void assign_exact_monomial_pairs(std::span<Laurent, N> out, const int* valuations, const T* terms,
-                                          std::uint32_t present, std::uint32_t two,
-                                          [[maybe_unused]] InstructionSet isa = InstructionSet::generic)
+  G4MOTION_DETAIL_INLINE_DISPATCH static void assign_exact_monomial_pairs(
+      std::span<Laurent, N> out, const int* valuations, const T* terms, std::uint32_t present,
+      std::uint32_t two, [[maybe_unused]] InstructionSet isa = InstructionSet::generic)
     requires(std::is_trivially_copyable_v<T> && N <= 32)
   {
 #if G4MOTION_HAVE_VECTOR_EXTENSIONS
@@ -445,7 +269,8 @@ class Laurent {
         bool heap = false;
         for (const Laurent& x : out) heap |= x.c_.on_heap();
         if (!heap) [[likely]] {
-          assign_exact_monomial_pairs_avx512(out.data(), valuations, terms, present, two);
+          detail::kernels::assign_monomial_records_avx512(record_bytes(out.data()), valuations,
+                                                          terms, present, two);
           return;
         }
       }
@@ -453,7 +278,8 @@ class Laurent {
         bool heap = false;
         for (const Laurent& x : out) heap |= x.c_.on_heap();
         if (!heap) [[likely]] {
-          assign_exact_monomial_pairs_avx2(out.data(), valuations, terms, present, two);
+          detail::kernels::assign_monomial_records_avx2(record_bytes(out.data()), valuations, terms,
+                                                        present, two);
           return;
         }
       }
@@ -794,223 +620,28 @@ class Laurent {
   template <class>
   friend class Laurent;
 #if G4MOTION_HAVE_VECTOR_EXTENSIONS
-  // The byte layout of a Laurent<double> that the AVX-512 bulk conversions rely on: coefficients (or
-  // the heap pointer) in bytes 0–15, then the 32-bit size, capacity, valuation and precision.
-  static constexpr bool has_vector_layout() {
+  // The narrow accessor of the vectorized bulk conversions (detail/kernels/series_records.hpp):
+  // whether a Laurent<double> is the 32-byte record they read and write — coefficients (or the
+  // heap pointer) in bytes 0–15, then the 32-bit size, capacity, valuation and precision.
+  static constexpr bool has_series_record_layout() {
+    using R = detail::kernels::SeriesRecord;
     if constexpr (std::is_same_v<T, double>) {
-      return offsetof(Laurent, c_) == 0 && decltype(c_)::kInlineCapacity == 2 && decltype(c_)::layout_is(16, 20) &&
-             offsetof(Laurent, val_) == 24 && offsetof(Laurent, prec_) == 28 && sizeof(Laurent) == 32 &&
-             sizeof(int) == 4;
+      return offsetof(Laurent, c_) == 0 && decltype(c_)::kInlineCapacity == R::kInlineTerms &&
+             decltype(c_)::layout_is(R::kSizeOffset, R::kCapacityOffset) &&
+             offsetof(Laurent, val_) == R::kValuationOffset &&
+             offsetof(Laurent, prec_) == R::kPrecisionOffset && sizeof(Laurent) == R::kBytes &&
+             sizeof(int) == 4 && kExact == detail::kernels::kExactPrecision;
     } else {
       return false;
     }
   }
-  static constexpr long long kExactPrecisionQword = static_cast<long long>(kExact) << 32;
-  static constexpr long long kInlineCapacityQword = 2LL << 32;
-
-  // The least and the greatest of the 16 int32 lanes of `valuation` selected by `has` (kExact and
-  // -kExact if none is), in one butterfly: the candidates for the least in lanes 0–7 and the
-  // complements of the candidates for the greatest in lanes 8–15 (~v = −1 − v reverses the order
-  // of all ints, without overflow), then minima only. In the vector extensions that GCC 12 and
-  // clang 14 share (GCC 12's _mm512_reduce_* and _mm512_min_epi32 read an undefined vector and
-  // trip -Wmaybe-uninitialized).
-  __attribute__((target("avx512f"), always_inline)) static void least_and_greatest_avx512(__m512i valuation,
-                                                                                           __mmask16 has, int& least,
-                                                                                           int& greatest) {
-    typedef int v16si __attribute__((vector_size(64)));
-    const v16si low = reinterpret_cast<v16si>(_mm512_mask_mov_epi32(_mm512_set1_epi32(kExact), has, valuation));
-    const v16si high = reinterpret_cast<v16si>(
-        _mm512_mask_xor_epi32(_mm512_set1_epi32(~-kExact), has, valuation, _mm512_set1_epi32(-1)));
-    // lane i < 8: min(low[i], low[i + 8]); lane i >= 8: min(high[i], high[i − 8])
-    const v16si x = reinterpret_cast<v16si>(
-        _mm512_mask_blend_epi32(0xff00, reinterpret_cast<__m512i>(low), reinterpret_cast<__m512i>(high)));
-    const v16si y = __builtin_shufflevector(low, high, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23);
-    v16si v = x < y ? x : y, w;
-    w = __builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3, 12, 13, 14, 15, 8, 9, 10, 11);
-    v = v < w ? v : w;
-    w = __builtin_shufflevector(v, v, 2, 3, 0, 1, 6, 7, 4, 5, 10, 11, 8, 9, 14, 15, 12, 13);
-    v = v < w ? v : w;
-    w = __builtin_shufflevector(v, v, 1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14);
-    v = v < w ? v : w;
-    least = v[0];
-    greatest = ~v[8];
+  static const unsigned char* record_bytes(const Laurent* series) {
+    static_assert(has_series_record_layout());
+    return reinterpret_cast<const unsigned char*>(series);
   }
-
-  // The low 256-bit halves of x and y, or the high ones (block shuffles, in the vector extensions:
-  // GCC 12's _mm512_shuffle_i64x2 reads an undefined vector).
-  __attribute__((target("avx512f"), always_inline)) static __m512i low_halves(__m512i x, __m512i y) {
-    typedef long long v8di __attribute__((vector_size(64)));
-    return reinterpret_cast<__m512i>(
-        __builtin_shufflevector(reinterpret_cast<v8di>(x), reinterpret_cast<v8di>(y), 0, 1, 2, 3, 8, 9, 10, 11));
-  }
-  __attribute__((target("avx512f"), always_inline)) static __m512i high_halves(__m512i x, __m512i y) {
-    typedef long long v8di __attribute__((vector_size(64)));
-    return reinterpret_cast<__m512i>(
-        __builtin_shufflevector(reinterpret_cast<v8di>(x), reinterpret_cast<v8di>(y), 4, 5, 6, 7, 12, 13, 14, 15));
-  }
-
-  // gather_exact_monomials for 16 series of doubles: the 16 records in eight vectors (two records
-  // each), their fields sorted out by permutations — per four records one of the first
-  // coefficients and one of the 16 dwords of size, capacity, valuation and precision, then the
-  // sizes and valuations of all 16 series (the capacities and precisions are checked where they
-  // are, in the four-record vectors).
-  __attribute__((target("avx512f"))) static bool gather_exact_monomials_avx512(
-      const Laurent* series, int* valuations, double* coefficients, std::uint32_t& present, int& lowest,
-      int& highest) {
-    static_assert(has_vector_layout());
-    const unsigned char* bytes = reinterpret_cast<const unsigned char*>(series);
-    // Within the records of series 4q .. 4q + 3 (vectors z0, z1), series 4q + k starts at dword 8k:
-    // first coefficient at qword 4k, then the dwords size (8k + 4), capacity, valuation, precision.
-    const __m512i firsts = _mm512_setr_epi64(0, 4, 8, 12, 0, 4, 8, 12);
-    const __m512i fields = _mm512_setr_epi32(4, 12, 20, 28, 5, 13, 21, 29, 6, 14, 22, 30, 7, 15, 23, 31);
-    // expected in `fields` order: (any size), capacity 2, (any valuation), precision kExact
-    const __m512i inline_exact = _mm512_setr_epi32(0, 0, 0, 0, 2, 2, 2, 2, 0, 0, 0, 0, kExact, kExact, kExact, kExact);
-    __m512i first[4], meta[4];  // series 4q .. 4q + 3
-    __mmask16 bad = 0;
-    // (each pair loaded where it is used: an array of the eight vectors made GCC 12 also store
-    // them all to the stack, for nothing)
-    for (int q = 0; q < 4; ++q) {
-      const __m512i z0 = _mm512_loadu_si512(bytes + 128 * q), z1 = _mm512_loadu_si512(bytes + 128 * q + 64);
-      first[q] = _mm512_permutex2var_epi64(z0, firsts, z1);
-      meta[q] = _mm512_permutex2var_epi32(z0, fields, z1);
-      bad |= _mm512_mask_cmpneq_epi32_mask(0xf0f0, meta[q], inline_exact);
-    }
-    const __m512i first_lo = low_halves(first[0], first[1]);
-    const __m512i first_hi = low_halves(first[2], first[3]);
-    // sizes, then valuations, of series 8h .. 8h + 7
-    const __m512i sizes_valuations = _mm512_setr_epi32(0, 1, 2, 3, 16, 17, 18, 19, 8, 9, 10, 11, 24, 25, 26, 27);
-    const __m512i sv_lo = _mm512_permutex2var_epi32(meta[0], sizes_valuations, meta[1]);
-    const __m512i sv_hi = _mm512_permutex2var_epi32(meta[2], sizes_valuations, meta[3]);
-    const __m512i size = low_halves(sv_lo, sv_hi);
-    const __m512i valuation = high_halves(sv_lo, sv_hi);
-    bad |= _mm512_cmpgt_epu32_mask(size, _mm512_set1_epi32(1));
-    const __mmask16 has = _mm512_test_epi32_mask(size, size);
-    _mm512_storeu_pd(coefficients, _mm512_maskz_mov_pd(static_cast<__mmask8>(has), _mm512_castsi512_pd(first_lo)));
-    _mm512_storeu_pd(coefficients + 8,
-                     _mm512_maskz_mov_pd(static_cast<__mmask8>(has >> 8), _mm512_castsi512_pd(first_hi)));
-    _mm512_storeu_si512(valuations, _mm512_maskz_mov_epi32(has, valuation));
-    present = has;
-    least_and_greatest_avx512(valuation, has, lowest, highest);
-    return bad == 0;
-  }
-
-  // assign_exact_monomial_pairs for 16 series of doubles, none on the heap: the 16 records built in
-  // eight vectors.
-  __attribute__((target("avx512f"))) static void assign_exact_monomial_pairs_avx512(
-      Laurent* out, const int* valuations, const double* terms, std::uint32_t present, std::uint32_t two) {
-    static_assert(has_vector_layout());
-    const __mmask16 p = static_cast<__mmask16>(present), t = static_cast<__mmask16>(two);
-    const __m512i one = _mm512_set1_epi32(1);
-    const __m512i size = _mm512_add_epi32(_mm512_maskz_mov_epi32(p, one), _mm512_maskz_mov_epi32(t, one));
-    // (a plain load, masked after: a masked load would not be forwarded the store that has just
-    // written the array)
-    const __m512i valuation = _mm512_and_si512(_mm512_loadu_si512(valuations), _mm512_maskz_set1_epi32(p, -1));
-    // The metadata of series 4r .. 4r + 3, size | capacity << 32 and valuation | precision << 32 for
-    // each: the sizes and valuations by one permutation (the other dwords zeroed), the constant
-    // capacity and precision or-ed in.
-    const __m512i fields = _mm512_setr_epi32(0, 0, 16, 0, 1, 0, 17, 0, 2, 0, 18, 0, 3, 0, 19, 0);
-    const __m512i inline_exact = _mm512_setr_epi32(0, 2, 0, kExact, 0, 2, 0, kExact, 0, 2, 0, kExact, 0, 2, 0, kExact);
-    const __m512i first_pair = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11);
-    const __m512i second_pair = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
-    unsigned char* bytes = reinterpret_cast<unsigned char*>(out);
-#pragma GCC unroll 4
-    for (int r = 0; r < 4; ++r) {  // series 4r .. 4r + 3
-      const __m512i meta = _mm512_or_si512(
-          _mm512_maskz_permutex2var_epi32(0x5555, size, _mm512_add_epi32(fields, _mm512_set1_epi32(4 * r)), valuation),
-          inline_exact);
-      const __m512i c = _mm512_loadu_si512(terms + 8 * r);
-      _mm512_storeu_si512(bytes + 128 * r, _mm512_permutex2var_epi64(c, first_pair, meta));
-      _mm512_storeu_si512(bytes + 128 * r + 64, _mm512_permutex2var_epi64(c, second_pair, meta));
-    }
-  }
-
-  // The low dwords of the four qwords of a, then of b (valuations or masks of eight series).
-  __attribute__((target("avx2"), always_inline)) static __m256i low_dwords_avx2(__m256i a, __m256i b) {
-    return _mm256_permute4x64_epi64(
-        _mm256_castps_si256(_mm256_shuffle_ps(_mm256_castsi256_ps(a), _mm256_castsi256_ps(b), 0x88)), 0xd8);
-  }
-  // gather_exact_monomials for 16 series of doubles with AVX2: one 32-byte vector per record, four
-  // records transposed at a time into their first coefficients, size | capacity and valuation |
-  // precision; the arrays written as whole 32-byte vectors (coefficients in fours, valuations in
-  // eights), the width at which the AVX2 kernel loads them.
-  __attribute__((target("avx2"))) static bool gather_exact_monomials_avx2(const Laurent* series, int* valuations,
-                                                                          double* coefficients,
-                                                                          std::uint32_t& present, int& lowest,
-                                                                          int& highest) {
-    static_assert(has_vector_layout());
-    const unsigned char* bytes = reinterpret_cast<const unsigned char*>(series);
-    const __m256i not_one = _mm256_set1_epi64x(~1LL), sc_ok = _mm256_set1_epi64x(kInlineCapacityQword);
-    const __m256i low_word = _mm256_set1_epi64x(0xffffffffLL);
-    const __m256i vp_ok = _mm256_set1_epi64x(kExactPrecisionQword | 0xffffffffLL);
-    const __m256i one = _mm256_set1_epi64x(1);
-    __m256i ok = _mm256_set1_epi64x(-1);
-    __m256i val[4], has[4];
-    unsigned mask = 0;
-    for (int g = 0; g < 4; ++g) {  // series 4g .. 4g + 3
-      __m256i r[4];
-      for (int k = 0; k < 4; ++k) {
-        r[k] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(bytes + 32 * (4 * g + k)));
-      }
-      const __m256i lo01 = _mm256_unpacklo_epi64(r[0], r[1]), hi01 = _mm256_unpackhi_epi64(r[0], r[1]);
-      const __m256i lo23 = _mm256_unpacklo_epi64(r[2], r[3]), hi23 = _mm256_unpackhi_epi64(r[2], r[3]);
-      const __m256i first = _mm256_permute2x128_si256(lo01, lo23, 0x20);
-      const __m256i sc = _mm256_permute2x128_si256(lo01, lo23, 0x31);
-      const __m256i vp = _mm256_permute2x128_si256(hi01, hi23, 0x31);
-      // exact (precision kExact), inline (capacity 2), at most one term
-      ok = _mm256_and_si256(ok, _mm256_and_si256(_mm256_cmpeq_epi64(_mm256_and_si256(sc, not_one), sc_ok),
-                                                 _mm256_cmpeq_epi64(_mm256_or_si256(vp, low_word), vp_ok)));
-      has[g] = _mm256_cmpeq_epi64(_mm256_and_si256(sc, one), one);
-      _mm256_storeu_pd(coefficients + 4 * g, _mm256_castsi256_pd(_mm256_and_si256(first, has[g])));
-      val[g] = _mm256_and_si256(vp, has[g]);
-      mask |= static_cast<unsigned>(_mm256_movemask_pd(_mm256_castsi256_pd(has[g]))) << (4 * g);
-    }
-    const __m256i v0 = low_dwords_avx2(val[0], val[1]), v1 = low_dwords_avx2(val[2], val[3]);
-    const __m256i h0 = low_dwords_avx2(has[0], has[1]), h1 = low_dwords_avx2(has[2], has[3]);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(valuations), v0);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(valuations + 8), v1);
-    const __m256i exact = _mm256_set1_epi32(kExact), minus_exact = _mm256_set1_epi32(-kExact);
-    __m256i lo = _mm256_min_epi32(_mm256_blendv_epi8(exact, v0, h0), _mm256_blendv_epi8(exact, v1, h1));
-    __m256i hi = _mm256_max_epi32(_mm256_blendv_epi8(minus_exact, v0, h0), _mm256_blendv_epi8(minus_exact, v1, h1));
-    lo = _mm256_min_epi32(lo, _mm256_permute2x128_si256(lo, lo, 0x01));
-    hi = _mm256_max_epi32(hi, _mm256_permute2x128_si256(hi, hi, 0x01));
-    lo = _mm256_min_epi32(lo, _mm256_shuffle_epi32(lo, 0x4e));
-    hi = _mm256_max_epi32(hi, _mm256_shuffle_epi32(hi, 0x4e));
-    lo = _mm256_min_epi32(lo, _mm256_shuffle_epi32(lo, 0xb1));
-    hi = _mm256_max_epi32(hi, _mm256_shuffle_epi32(hi, 0xb1));
-    present = mask;
-    lowest = _mm256_cvtsi256_si32(lo);
-    highest = _mm256_cvtsi256_si32(hi);
-    return _mm256_movemask_pd(_mm256_castsi256_pd(ok)) == 0xf;
-  }
-
-  // assign_exact_monomial_pairs for 16 series of doubles, none on the heap, with AVX2: four
-  // records built at a time from two 32-byte vectors of terms and written as 32-byte vectors.
-  __attribute__((target("avx2"))) static void assign_exact_monomial_pairs_avx2(Laurent* out, const int* valuations,
-                                                                               const double* terms,
-                                                                               std::uint32_t present,
-                                                                               std::uint32_t two) {
-    static_assert(has_vector_layout());
-    unsigned char* bytes = reinterpret_cast<unsigned char*>(out);
-    const __m256i p_all = _mm256_set1_epi64x(present), t_all = _mm256_set1_epi64x(two);
-    const __m256i one = _mm256_set1_epi64x(1), capacity = _mm256_set1_epi64x(kInlineCapacityQword);
-    const __m256i precision = _mm256_set1_epi64x(kExactPrecisionQword), low_word = _mm256_set1_epi64x(0xffffffffLL);
-    for (int g = 0; g < 4; ++g) {  // series 4g .. 4g + 3
-      const __m256i shift = _mm256_setr_epi64x(4 * g, 4 * g + 1, 4 * g + 2, 4 * g + 3);
-      const __m256i p = _mm256_and_si256(_mm256_srlv_epi64(p_all, shift), one);
-      const __m256i t = _mm256_and_si256(_mm256_srlv_epi64(t_all, shift), one);
-      const __m256i sc = _mm256_add_epi64(_mm256_add_epi64(p, t), capacity);
-      const __m256i v = _mm256_cvtepi32_epi64(_mm_loadu_si128(reinterpret_cast<const __m128i*>(valuations + 4 * g)));
-      const __m256i vp = _mm256_or_si256(_mm256_and_si256(v, _mm256_and_si256(_mm256_sub_epi64(_mm256_setzero_si256(), p), low_word)),
-                                         precision);
-      const __m256i l = _mm256_unpacklo_epi64(sc, vp), h = _mm256_unpackhi_epi64(sc, vp);  // series 0, 2 / 1, 3
-      const __m256i t0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(terms + 8 * g));
-      const __m256i t1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(terms + 8 * g + 4));
-      __m256i* rec = reinterpret_cast<__m256i*>(bytes + 128 * g);
-      _mm256_storeu_si256(rec, _mm256_permute2x128_si256(t0, l, 0x20));
-      _mm256_storeu_si256(rec + 1, _mm256_permute2x128_si256(t0, h, 0x21));
-      _mm256_storeu_si256(rec + 2, _mm256_permute2x128_si256(t1, l, 0x30));
-      _mm256_storeu_si256(rec + 3, _mm256_permute2x128_si256(t1, h, 0x31));
-    }
+  static unsigned char* record_bytes(Laurent* series) {
+    static_assert(has_series_record_layout());
+    return reinterpret_cast<unsigned char*>(series);
   }
 #endif
   // Saturating addition of powers/precisions: kExact absorbs everything.
@@ -1171,7 +802,7 @@ class Laurent {
 
   // Two inline terms for trivially copyable coefficients (Laurent<double> is 32 bytes; products
   // of poses have at most two terms per blade), four otherwise.
-  laurent_detail::SmallVector<T, std::is_trivially_copyable_v<T> ? 2 : 4> c_;
+  detail::kernels::SmallVector<T, std::is_trivially_copyable_v<T> ? 2 : 4> c_;
   int val_ = 0;  // power of c_[0] (meaningful only when c_ is non-empty)
   int prec_ = kExact;
 };
