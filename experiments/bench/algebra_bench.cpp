@@ -4,6 +4,8 @@
 
 #include <cstdlib>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -83,6 +85,9 @@ BENCHMARK(pose_product_eigen)->Name("pose_product/eigen_isometry3d");
 
 // The same pose products in the exact layer: full 16-blade multivectors with Laurent-series
 // coefficients (which keep the ε² terms the fast product drops).
+// With Selected the product of the selected kernels (operator*), else the same with the
+// all-monomial vector kernels off (the scalar dense table).
+template <bool Selected>
 void pose_product_exact_double(benchmark::State& state) {
   const auto pa = random_poses(1), pb = random_poses(2);
   std::vector<g4motion::Multivector<double>> a, b;
@@ -92,13 +97,78 @@ void pose_product_exact_double(benchmark::State& state) {
   }
   std::size_t i = 0;
   for (auto _ : state) {
-    g4motion::Multivector<double> c = a[i] * b[i];
+    using MV = g4motion::Multivector<double>;
+    MV c = Selected ? a[i] * b[i] : MV::product(a[i], b[i], g4motion::InstructionSet::generic);
     benchmark::DoNotOptimize(c);
     i = (i + 1) & (kPool - 1);
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(pose_product_exact_double)->Name("pose_product/exact_laurent_double");
+BENCHMARK(pose_product_exact_double<true>)->Name("pose_product/exact_laurent_double");
+BENCHMARK(pose_product_exact_double<false>)->Name("pose_product/exact_laurent_double_generic");
+
+// A real use of the exact Multivector<double> product, which decides whether its vector kernels
+// (detail/kernels/monomial_product.hpp) earn their keep: Lemma 2.4 of Mullineux, Cripps & Cross
+// (2018) evaluated as `g4motion calc --float` and tests/algebra/pose_test.cpp do — for unit even
+// U, V and a point P, the weights w(ŪPU) and w(½(ŪPV + V̄PU)) (six products: ŪP and V̄P are
+// all-monomial, the products of those with U and V are not). `kernel` is the product the
+// benchmark forces; the two variants run in the same binary, so their ratio is the kernels' gain.
+void lemma_2_4_double(benchmark::State& state, g4motion::InstructionSet kernel) {
+  using MV = g4motion::Multivector<double>;
+  const auto pu = random_poses(7), pv = random_poses(8);
+  const auto points = random_points();
+  std::vector<MV> u, v, p;
+  for (std::size_t k = 0; k < kPool; ++k) {
+    u.push_back(g4motion::to_multivector(pu[k]));
+    v.push_back(g4motion::to_multivector(pv[k]));
+    const V3& x = points[k];
+    p.push_back(g4motion::point<double>(1.0, x.x(), x.y(), x.z()));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const MV up = MV::product(u[i].reverse(), p[i], kernel);
+    const MV vp = MV::product(v[i].reverse(), p[i], kernel);
+    const MV upu = MV::product(up, u[i], kernel);
+    const MV q = (MV::product(up, v[i], kernel) + MV::product(vp, u[i], kernel)) * 0.5;
+    g4motion::Laurent<double> w1 = g4motion::weight(upu), w2 = g4motion::weight(q);
+    benchmark::DoNotOptimize(w1);
+    benchmark::DoNotOptimize(w2);
+    i = (i + 1) & (kPool - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// The other real use: an exact chain of poses S_1 S_2 S_3 S_4 (a body carried through four
+// frames), left to right; only the first product has all-monomial operands.
+void pose_chain_double(benchmark::State& state, g4motion::InstructionSet kernel) {
+  using MV = g4motion::Multivector<double>;
+  std::vector<MV> s;
+  for (std::uint64_t seed = 11; seed < 15; ++seed) {
+    for (const auto& x : random_poses(seed)) s.push_back(g4motion::to_multivector(x));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    MV c = MV::product(s[i], s[kPool + i], kernel);
+    c = MV::product(c, s[2 * kPool + i], kernel);
+    c = MV::product(c, s[3 * kPool + i], kernel);
+    benchmark::DoNotOptimize(c);
+    i = (i + 1) & (kPool - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+// Each real use twice, in the same run: NAME/kernels with the selected kernels, NAME/generic with
+// the all-monomial vector kernels off.
+[[maybe_unused]] const bool kKernelPairs = [] {
+  using Use = void (*)(benchmark::State&, g4motion::InstructionSet);
+  for (const auto& [name, use] : {std::pair<const char*, Use>{"lemma_2_4_double", lemma_2_4_double},
+                                  std::pair<const char*, Use>{"pose_chain_double", pose_chain_double}}) {
+    benchmark::RegisterBenchmark((std::string(name) + "/kernels").c_str(), use,
+                                 g4motion::best_instruction_set());
+    benchmark::RegisterBenchmark((std::string(name) + "/generic").c_str(), use,
+                                 g4motion::InstructionSet::generic);
+  }
+  return true;
+}();
 
 void pose_product_exact_rational(benchmark::State& state) {
   using Q = boost::multiprecision::cpp_rational;
