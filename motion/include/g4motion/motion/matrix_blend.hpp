@@ -26,35 +26,26 @@
 // Scalar = double only (the SVD). No heap allocation in evaluation (fixed-size Eigen matrices).
 #pragma once
 
-#include <cstddef>
-#include <stdexcept>
-#include <string>
 #include <utility>
 #include <vector>
 
-#include "g4motion/algebra/pose.hpp"
 #include "g4motion/motion/bezier.hpp"
-#include "g4motion/motion/common.hpp"
 #include "g4motion/motion/concepts.hpp"
 #include "g4motion/motion/polar.hpp"
 
 namespace g4motion {
 
 /// The matrix-space blend of n + 1 control poses on [t0, t1] (see the file comment); a
-/// ControlPoseMotion (concepts.hpp) with exact derivatives up to order 2 and unit poses.
-class MatrixBlendMotion {
+/// ControlPoseMotion (concepts.hpp) with exact derivatives up to order 2 and unit poses
+/// (FrameMotion, polar.hpp).
+class MatrixBlendMotion : public FrameMotion<MatrixBlendMotion> {
  public:
-  using Scalar = double;
-  using V3 = Vector3<double>;
-  using M3 = Matrix3<double>;
-  /// The highest derivative order derivative() supports (concepts.hpp).
-  static constexpr int kMaxDerivativeOrder = 2;
+  static constexpr const char* kName = "MatrixBlendMotion";
 
   /// Throws std::invalid_argument for fewer than 2 poses, degree > kMaxDegree or t1 ≤ t0.
   explicit MatrixBlendMotion(std::vector<Pose<double>> control_poses, double t0 = 0.0,
                              double t1 = 1.0)
-      : poses_(std::move(control_poses)), t0_(t0), t1_(t1) {
-    motion_detail::check_control_polygon(poses_.size(), t0_, t1_, "MatrixBlendMotion");
+      : FrameMotion(std::move(control_poses), t0, t1) {
     rot_.reserve(poses_.size());
     pos_.reserve(poses_.size());
     for (const auto& p : poses_) {
@@ -64,9 +55,6 @@ class MatrixBlendMotion {
   }
 
   int degree() const { return static_cast<int>(poses_.size()) - 1; }
-  const std::vector<Pose<double>>& control_poses() const { return poses_; }
-  double t0() const { return t0_; }
-  double t1() const { return t1_; }
 
   /// R(t), R′(t), p(t), p′(t).
   struct State {
@@ -88,7 +76,6 @@ class MatrixBlendMotion {
     const State s = state(t);
     return frame_pose(s.rotation, s.translation);
   }
-  Pose<double> operator()(double t) const { return evaluate(t); }
 
   /// The world position R x + p of the body point x.
   V3 point(double t, const V3& x) const {
@@ -113,14 +100,6 @@ class MatrixBlendMotion {
     return frame_pose_derivatives(b.rotation, b.omega_body, b.omega_body_rate, b.translation,
                                   b.translation_rate, b.translation_acceleration);
   }
-
-  /// d^k S/dt^k for 0 ≤ k ≤ 2, exact; std::invalid_argument for other orders.
-  Pose<double> derivative(double t, int order = 1) const {
-    return derivative_up_to_second_order(*this, t, order, "MatrixBlendMotion");
-  }
-
-  /// 1: the motion is made of unit poses.
-  double reference_norm() const { return 1.0; }
 
   /// The motion with f applied to every control pose (same domain).
   template <class F>
@@ -169,10 +148,8 @@ class MatrixBlendMotion {
     return s;
   }
 
-  std::vector<Pose<double>> poses_;
   std::vector<M3> rot_;
   std::vector<V3> pos_;
-  double t0_, t1_;
 };
 
 static_assert(ControlPoseMotion<MatrixBlendMotion>);

@@ -19,4 +19,4 @@
 #include "g4motion/motion/product_bezier.hpp"
 #include "g4motion/motion/projected_hermite.hpp"
 #include "g4motion/motion/slerp.hpp"
-#include "g4motion/motion/tableau_derivatives.hpp"
+#include "g4motion/motion/tableau_motion.hpp"

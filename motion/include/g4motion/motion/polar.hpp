@@ -17,6 +17,8 @@
 #include <Eigen/SVD>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "g4motion/algebra/eigen_types.hpp"
 #include "g4motion/algebra/pose.hpp"
@@ -112,24 +114,57 @@ inline PoseDerivatives<double> frame_pose_derivatives(
   return out;
 }
 
-/// derivative(t, order) of a matrix method m with exact derivatives up to order 2 (concepts.hpp):
-/// m.evaluate(t) for order 0, evaluate_with_derivatives(t).first and .second for orders 1 and 2;
-/// std::invalid_argument ("<who>::derivative: ...") for other orders.
-template <class M>
-Pose<double> derivative_up_to_second_order(const M& m, double t, int order, const char* who) {
-  switch (order) {
-    case 0:
-      return m.evaluate(t);
-    case 1:
-      return m.evaluate_with_derivatives(t).first;
-    case 2:
-      return m.evaluate_with_derivatives(t).second;
-    default: {
-      const std::string name = std::string(who) + "::derivative";
-      motion_detail::check_order(order, name.c_str());
-      throw std::invalid_argument(name + ": orders above 2 are not supported");
+/// What the matrix methods share (matrix_blend.hpp, projected_hermite.hpp), for Derived = the
+/// motion, which defines evaluate(t) and evaluate_with_derivatives(t) and names itself in kName:
+/// the control poses and the domain (checked as for a Bézier motion, common.hpp), unit poses, and
+/// derivative(t, order) — evaluate(t) for order 0, evaluate_with_derivatives(t).first and .second
+/// for orders 1 and 2, std::invalid_argument ("<kName>::derivative: ...") for other orders.
+template <class Derived>
+class FrameMotion {
+ public:
+  using Scalar = double;
+  using V3 = Vector3<double>;
+  using M3 = Matrix3<double>;
+  /// The highest derivative order derivative() supports (concepts.hpp).
+  static constexpr int kMaxDerivativeOrder = 2;
+
+  const std::vector<Pose<double>>& control_poses() const { return poses_; }
+  double t0() const { return t0_; }
+  double t1() const { return t1_; }
+  Pose<double> operator()(double t) const { return self().evaluate(t); }
+
+  /// d^k S/dt^k for 0 ≤ k ≤ 2, exact; std::invalid_argument for other orders.
+  Pose<double> derivative(double t, int order = 1) const {
+    switch (order) {
+      case 0:
+        return self().evaluate(t);
+      case 1:
+        return self().evaluate_with_derivatives(t).first;
+      case 2:
+        return self().evaluate_with_derivatives(t).second;
+      default: {
+        const std::string name = std::string(Derived::kName) + "::derivative";
+        motion_detail::check_order(order, name.c_str());
+        throw std::invalid_argument(name + ": orders above 2 are not supported");
+      }
     }
   }
-}
+
+  /// 1: the motion is made of unit poses.
+  double reference_norm() const { return 1.0; }
+
+ protected:
+  /// Throws std::invalid_argument for fewer than 2 poses, degree > kMaxDegree or t1 ≤ t0.
+  FrameMotion(std::vector<Pose<double>> control_poses, double t0, double t1)
+      : poses_(std::move(control_poses)), t0_(t0), t1_(t1) {
+    motion_detail::check_control_polygon(poses_.size(), t0_, t1_, Derived::kName);
+  }
+
+  std::vector<Pose<double>> poses_;
+  double t0_, t1_;
+
+ private:
+  const Derived& self() const { return static_cast<const Derived&>(*this); }
+};
 
 }  // namespace g4motion

@@ -24,8 +24,8 @@
 // along (carried_reference_point()), and then S(t) ↦ G S(t). Both are exact for unit G up to
 // rounding (the contract test checks it).
 //
-// Derivatives are exact: the tableaux are evaluated on nested dual numbers (dual.hpp), as in
-// slerp.hpp. No heap in evaluation (stack buffers of kMaxDegree + 1 entries).
+// Derivatives are exact: the tableaux are evaluated on nested dual numbers (tableau_motion.hpp,
+// shared with slerp.hpp). No heap in evaluation (stack buffers of kMaxDegree + 1 entries).
 #pragma once
 
 #include <array>
@@ -42,39 +42,31 @@
 #include "g4motion/motion/common.hpp"
 #include "g4motion/motion/concepts.hpp"
 #include "g4motion/motion/dual.hpp"
-#include "g4motion/motion/slerp.hpp"
-#include "g4motion/motion/tableau_derivatives.hpp"
-#include "g4motion/motion/tableau_derivatives.hpp"
+#include "g4motion/motion/tableau_motion.hpp"
 
 namespace g4motion {
 
-
 /// A product Bézier motion of degree n ≥ 1 (n + 1 control poses) on [t0, t1] following the body
 /// point `reference_point`; a ControlPoseMotion (concepts.hpp) with derivatives up to order 3.
+/// evaluate(t) is S(t) of the file comment; it throws std::domain_error where some R̄_i R_{i+1} of
+/// the rotation tableau is a rotation through 2π (log undefined).
 template <class T>
-class ProductBezierMotion {
+class ProductBezierMotion : public motion_detail::TableauMotion<ProductBezierMotion<T>, T> {
  public:
-  using Scalar = T;
-  /// The highest derivative order derivative() supports (concepts.hpp).
-  static constexpr int kMaxDerivativeOrder = 3;
+  static constexpr motion_detail::MotionNames kNames{"ProductBezierMotion",
+                                                     "ProductBezierMotion::derivative"};
 
-  /// Throws std::invalid_argument for fewer than 2 poses, degree > kMaxDegree, t1 ≤ t0, or a
-  /// control pose of zero norm S̄S.
+  /// The checks of TableauMotion (tableau_motion.hpp).
   ProductBezierMotion(std::vector<Pose<T>> control_poses, const Vector3<T>& reference_point,
                       T t0 = T(0), T t1 = T(1))
-      : poses_(std::move(control_poses)), reference_(reference_point), t0_(t0), t1_(t1) {
-    motion_detail::check_control_polygon(poses_.size(), t0_, t1_, "ProductBezierMotion");
-    rotations_.reserve(poses_.size());
-    points_.reserve(poses_.size());
-    for (std::size_t i = 0; i < poses_.size(); ++i) {
-      if (!(poses_[i].norm().scalar > T(0)))
-        throw std::invalid_argument("ProductBezierMotion: control pose " + std::to_string(i) +
-                                    " has zero weight");
-      const Pose<T> u = poses_[i].normalized();
+      : ProductBezierMotion::TableauMotion(std::move(control_poses), t0, t1),
+        reference_(reference_point) {
+    rotations_.reserve(this->unit_control_poses().size());
+    points_.reserve(this->unit_control_poses().size());
+    for (const Pose<T>& u : this->unit_control_poses()) {
       rotations_.push_back(rotation_part(u));
       points_.push_back(u.transform_point(reference_));
     }
-    inv_length_ = T(1) / (t1_ - t0_);
   }
 
   /// The rotational part of a pose: the same 1, e12, e13, e23 coefficients, zero dual part (a
@@ -85,52 +77,24 @@ class ProductBezierMotion {
   /// The unit pose with the rotation of the rotation-only unit pose `rotation` that takes the
   /// body point `body_point` to the world point `position`: rotation·T(position − rotation(r)).
   template <class S>
-  static Pose<S> pose_from(const Pose<S>& rotation, const Vector3<S>& position,
-                           const Vector3<S>& body_point) {
+  static Pose<S> pose_from(const Pose<S>& rotation,
+                           const std::type_identity_t<Vector3<S>>& position,
+                           const std::type_identity_t<Vector3<S>>& body_point) {
     const Vector3<S> d = position - rotation.transform_point(body_point);
     return rotation * Pose<S>::translation(d);
   }
 
-  int degree() const { return static_cast<int>(poses_.size()) - 1; }
-  /// The control poses as given.
-  const std::vector<Pose<T>>& control_poses() const { return poses_; }
   /// The reference point r in body coordinates.
   const Vector3<T>& reference_point() const { return reference_; }
   /// The control rotations R_i (rotation-only unit poses) and control points p_i.
   const std::vector<Pose<T>>& control_rotations() const { return rotations_; }
   const std::vector<Vector3<T>>& control_points() const { return points_; }
-  T t0() const { return t0_; }
-  T t1() const { return t1_; }
-  T local_parameter(const T& t) const { return (t - t0_) * inv_length_; }
-
-  /// S(t) (file comment). Throws std::domain_error where some R̄_i R_{i+1} of the rotation tableau
-  /// is a rotation through 2π (log undefined).
-  Pose<T> evaluate(const T& t) const { return tableau<T>(local_parameter(t)); }
-  Pose<T> operator()(const T& t) const { return evaluate(t); }
-
-  /// d^k S/dt^k for 0 ≤ k ≤ kMaxDerivativeOrder, exact (dual numbers); std::invalid_argument
-  /// for other orders.
-  Pose<T> derivative(const T& t, int order = 1) const {
-    return motion_detail::nested_dual_derivative(tableau_of(), local_parameter(t), inv_length_, order,
-                                                 "ProductBezierMotion::derivative");
-  }
-
-  /// S, S', S'' from one pass of the tableaux on Dual<Dual<T>>.
-  PoseDerivatives<T> evaluate_with_derivatives(const T& t) const {
-    return motion_detail::nested_dual_derivatives(tableau_of(), local_parameter(t), inv_length_);
-  }
-
-  /// Batched evaluation: out[i] = S(ts[i]). Throws std::invalid_argument if the sizes differ.
-  void evaluate(std::span<const T> ts, std::span<Pose<T>> out) const {
-    motion_detail::evaluate_each(*this, ts, out, "ProductBezierMotion");
-  }
-
   /// The motion with f applied to every control pose and the reference point carried by f
   /// (carried_reference_point); same domain.
   template <class F>
   ProductBezierMotion map_control_poses(F f) const {
-    return ProductBezierMotion(motion_detail::mapped_poses(poses_, f), carried_reference_point(f),
-                               t0_, t1_);
+    return ProductBezierMotion(motion_detail::mapped_poses(this->control_poses(), f),
+                               carried_reference_point(f), this->t0(), this->t1());
   }
 
   /// Where a map of poses f(X) = λ L X R (λ ≠ 0; a change of body frame L and of world frame R,
@@ -159,13 +123,10 @@ class ProductBezierMotion {
     return a.inverse() * b;
   }
 
-  /// 1: the motion is made of unit poses.
-  T reference_norm() const { return T(1); }
-
- private:
+  /// The two tableaux at u (file comment): S(u) from the rotation and the point of the reference.
   template <class S>
   Pose<S> tableau(const S& u) const {
-    const int n = degree();
+    const int n = this->degree();
     motion_detail::PoseBuffer<S> q;
     std::array<Vector3<S>, kMaxDegree + 1> p;
     for (int i = 0; i <= n; ++i) {
@@ -181,16 +142,10 @@ class ProductBezierMotion {
     return pose_from<S>(q[0], p[0], reference_.template cast<S>());
   }
 
-  /// The tableau as a callable generic in its scalar (for the nested-dual helpers).
-  auto tableau_of() const {
-    return [this](const auto& u) { return this->template tableau<std::remove_cvref_t<decltype(u)>>(u); };
-  }
-
-  std::vector<Pose<T>> poses_;
+ private:
   Vector3<T> reference_;
   std::vector<Pose<T>> rotations_;
   std::vector<Vector3<T>> points_;
-  T t0_, t1_, inv_length_;
 };
 
 static_assert(ControlPoseMotion<ProductBezierMotion<double>>);

@@ -61,28 +61,22 @@
 #include <array>
 #include <cstddef>
 #include <stdexcept>
-#include <string>
 #include <utility>
 #include <vector>
 
-#include "g4motion/algebra/pose.hpp"
 #include "g4motion/algebra/quaternion.hpp"
 #include "g4motion/motion/bezier.hpp"
-#include "g4motion/motion/common.hpp"
 #include "g4motion/motion/concepts.hpp"
 #include "g4motion/motion/polar.hpp"
 
 namespace g4motion {
 
 /// The projected cubic Hermite segment on [t0, t1] (see the file comment); a ControlPoseMotion
-/// (concepts.hpp) of unit poses with exact derivatives up to order 2.
-class ProjectedHermiteMotion {
+/// (concepts.hpp) of unit poses with exact derivatives up to order 2 (FrameMotion, polar.hpp).
+class ProjectedHermiteMotion : public FrameMotion<ProjectedHermiteMotion> {
  public:
-  using Scalar = double;
-  using V3 = Vector3<double>;
-  using M3 = Matrix3<double>;
   using M4 = Matrix4<double>;
-  static constexpr int kMaxDerivativeOrder = 2;
+  static constexpr const char* kName = "ProjectedHermiteMotion";
 
   /// From the four control poses P0..P3 of the file comment, on [t0, t1], with the projection's
   /// weight J (the body's second moment about its centre, Body::second_moment()) and the centre c
@@ -90,8 +84,7 @@ class ProjectedHermiteMotion {
   /// P3 have a nonzero norm, and J is finite, symmetric and positive semi-definite of rank ≥ 2.
   ProjectedHermiteMotion(std::vector<Pose<double>> control_poses, double t0, double t1,
                          const M3& weight = M3::Identity(), const V3& centre = V3::Zero())
-      : poses_(std::move(control_poses)), t0_(t0), t1_(t1), weight_(weight), centre_(centre) {
-    motion_detail::check_control_polygon(poses_.size(), t0_, t1_, "ProjectedHermiteMotion");
+      : FrameMotion(std::move(control_poses), t0, t1), weight_(weight), centre_(centre) {
     if (poses_.size() != 4)
       throw std::invalid_argument("ProjectedHermiteMotion: exactly 4 control poses (a cubic) are required");
     check_weight(weight_, centre_);
@@ -113,9 +106,6 @@ class ProjectedHermiteMotion {
     return ProjectedHermiteMotion({s0, s0 + ds0 * k, s1 - ds1 * k, s1}, t0, t1, weight, centre);
   }
 
-  const std::vector<Pose<double>>& control_poses() const { return poses_; }
-  double t0() const { return t0_; }
-  double t1() const { return t1_; }
   /// J and c of the projection.
   const M3& weight() const { return weight_; }
   const V3& centre() const { return centre_; }
@@ -137,7 +127,6 @@ class ProjectedHermiteMotion {
     const Pose<double> s = frame_pose(pd.rotation, p);
     return flipped(s, t) ? -s : s;
   }
-  Pose<double> operator()(double t) const { return evaluate(t); }
 
   /// {S, S′, S″} at t, exact (file comment).
   PoseDerivatives<double> evaluate_with_derivatives(double t) const {
@@ -159,14 +148,6 @@ class ProjectedHermiteMotion {
     }
     return out;
   }
-
-  /// d^k S/dt^k for 0 ≤ k ≤ 2, exact; std::invalid_argument for other orders.
-  Pose<double> derivative(double t, int order = 1) const {
-    return derivative_up_to_second_order(*this, t, order, "ProjectedHermiteMotion");
-  }
-
-  /// 1: the motion is made of unit poses.
-  double reference_norm() const { return 1.0; }
 
   /// The segment with f applied to every control pose (same domain, weight and centre).
   template <class F>
@@ -236,8 +217,6 @@ class ProjectedHermiteMotion {
     return dot(s.real_quat(), ref) < 0;
   }
 
-  std::vector<Pose<double>> poses_;
-  double t0_, t1_;
   M3 weight_;
   V3 centre_;
   std::array<Quaternion<double>, 4> ref_;
