@@ -561,7 +561,8 @@ std::pair<Pose<T>, Pose<T>> second_pair(const Pose<T>& s0, const Vector3<T>& p, 
                                         const SecondEndRates& second, bool far) {
   if (far) {
     const Pose<T> s1 = far_end_control_pose(s0, p, v, omega, rate);
-    return {s1, far_second_end_control_pose(s0, s1, p, v, omega, a, alpha, rate, second)};
+    return {s1, second_end_control_pose_of(EndSide::end, s0, s1, p, v, omega, a, alpha, rate,
+                                           second, std::nullopt, EndRoot::positive_cos)};
   }
   const Pose<T> s1 = end_control_pose(s0, p, v, omega, rate);
   return {s1, second_end_control_pose(s0, s1, p, v, omega, a, alpha, rate, second)};

@@ -95,9 +95,9 @@ TEST(SecondEndConstruction, ExactKinematicsOfTheBuiltMotionMeetEveryConstraintAt
       cp[2] = second_end_control_pose(e.s0, cp[1], e.p, e.v, e.omega, e.a, e.alpha, e.rate(),
                                       e.second());
       cp[static_cast<std::size_t>(n - 1)] = far_end_control_pose(sn, e.p, e.v, e.omega, e.rate());
-      cp[static_cast<std::size_t>(n - 2)] =
-          far_second_end_control_pose(sn, cp[static_cast<std::size_t>(n - 1)], e.p, e.v, e.omega,
-                                      e.a, e.alpha, e.rate(), e.second());
+      cp[static_cast<std::size_t>(n - 2)] = second_end_control_pose_of(
+          EndSide::end, sn, cp[static_cast<std::size_t>(n - 1)], e.p, e.v, e.omega, e.a, e.alpha,
+          e.rate(), e.second(), std::nullopt, EndRoot::positive_cos);
     } catch (const InfeasibleSecondEndError&) {
       continue;  // counted below: most draws are feasible
     }
@@ -196,8 +196,9 @@ TEST(SecondEndConstruction, EveryFamilyMemberMeetsTheAccelerations) {
     const Pose<double> s1 = end_control_pose(e.s0, e.p, e.v, e.omega, e.rate());
     EndFreeParts<double> free{u(rng), u(rng)};
     if (std::abs(free.scalar) < 0.1) free.scalar = 0.5;
-    const Pose<double> s2 = second_end_control_pose_family(e.s0, s1, e.p, e.v, e.omega, e.a,
-                                                           e.alpha, e.rate(), e.second(), free);
+    const Pose<double> s2 =
+        second_end_control_pose(e.s0, s1, e.p, e.v, e.omega, e.a, e.alpha, e.rate(), e.second(),
+                                free);
     const Derivatives d = end_derivatives(e.s0, s1, s2, e.rate(), e.second());
     const double tol = 1e-11 * scale_of(e);
     EXPECT_LT((point_acceleration(e.s0, d.first, d.second, e.p) - e.a).norm(), tol) << trial;

@@ -39,6 +39,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "g4motion/algebra/pose.hpp"
@@ -336,7 +337,7 @@ inline BSplineSecondEndRates bspline_second_end_rates(int degree, const std::vec
 }
 
 /// |B_r| ≥ 1 (see the comment above): no S2 with S0⁻¹S2 unit exists at these rates. A higher
-/// degree (larger rates) or the non-unit family (second_end_control_pose_family) meets it.
+/// degree (larger rates) or a non-unit member of the family (SecondEndChoice) meets it.
 class InfeasibleSecondEndError : public std::domain_error {
  public:
   InfeasibleSecondEndError(const std::string& what, double rotation_norm)
@@ -413,64 +414,34 @@ EndFreeParts<T> unit_second_free_parts(const Pose<T>& k, EndRoot root = EndRoot:
   return {scalar, -bb.omega / (T(2) * scalar)};
 }
 
+/// Which S2 of the family past Theorem 5.1: the unit member, its scalar of the sign `root`, or
+/// the member with the given free parts (S0⁻¹S2 = B + free.scalar + free.omega εω, unit only for
+/// unit_second_free_parts()).
+template <class T>
+using SecondEndChoice = std::variant<EndRoot, EndFreeParts<T>>;
+
 /// S2 from S0, S1 (S1 meeting v, Ω: Theorem 5.1 or its family), the reference point's
 /// acceleration and the world angular acceleration at t0 (derivatives with respect to the motion
-/// parameter), the first-order rate m (S'(t0) = m(S1 − S0)) and the second-order rates; the unit
-/// member of the family (S0⁻¹S2 unit, its scalar of the sign `root`). Throws
-/// InfeasibleSecondEndError when no unit member exists.
+/// parameter), the first-order rate m (S'(t0) = m(S1 − S0)) and the second-order rates: the
+/// member `which` of the family, each of which meets the accelerations. Throws
+/// InfeasibleSecondEndError when the unit member is asked for and none exists.
 template <class T>
-Pose<T> second_end_control_pose(const Pose<T>& s0, const Pose<T>& s1, const Vec3<T>& reference_point,
-                                const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
-                                const Vec3<T>& acceleration, const Vec3<T>& angular_acceleration,
-                                const Same<T>& rate, const SecondEndRates& second,
-                                EndRoot root = EndRoot::positive_cos) {
+Pose<T> second_end_control_pose(const Pose<T>& s0, const Pose<T>& s1,
+                                const Vec3<T>& reference_point, const Vec3<T>& velocity,
+                                const Vec3<T>& angular_velocity, const Vec3<T>& acceleration,
+                                const Vec3<T>& angular_acceleration, const Same<T>& rate,
+                                const SecondEndRates& second,
+                                const SecondEndChoice<Same<T>>& which = EndRoot::positive_cos) {
   const Pose<T> k = detail::second_end_k(s0, s1, Vector3<T>(reference_point), Vector3<T>(velocity),
                                          Vector3<T>(angular_velocity), Vector3<T>(acceleration),
                                          Vector3<T>(angular_acceleration), T(rate), second);
-  const EndFreeParts<T> f = unit_second_free_parts(k, root);
+  const EndFreeParts<T> f = std::holds_alternative<EndRoot>(which)
+                                ? unit_second_free_parts(k, std::get<EndRoot>(which))
+                                : std::get<EndFreeParts<T>>(which);
   Pose<T> y2 = detail::bivector_part(k);
   y2[0] = f.scalar;
   y2[7] = f.omega;
   return s0 * y2;
-}
-
-/// The whole family: S2 = S0 (B + free.scalar + free.omega εω), meeting the accelerations for
-/// any rates (S0⁻¹S2 is unit only for unit_second_free_parts()).
-template <class T>
-Pose<T> second_end_control_pose_family(const Pose<T>& s0, const Pose<T>& s1, const Vec3<T>& reference_point,
-                                       const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
-                                       const Vec3<T>& acceleration, const Vec3<T>& angular_acceleration,
-                                       const Same<T>& rate, const SecondEndRates& second,
-                                       const EndFreeParts<T>& free) {
-  Pose<T> y2 = detail::bivector_part(detail::second_end_k(
-      s0, s1, Vector3<T>(reference_point), Vector3<T>(velocity), Vector3<T>(angular_velocity),
-      Vector3<T>(acceleration), Vector3<T>(angular_acceleration), T(rate), second));
-  y2[0] = free.scalar;
-  y2[7] = free.omega;
-  return s0 * y2;
-}
-
-/// The far end by time reversal: S_{n−2} from S_n, S_{n−1} is the start construction with
-/// (v, Ω) → (−v1, −Ω1) and (a, α) unchanged (s(τ) = S(−τ) has s' = −S', s'' = S'').
-template <class T>
-Pose<T> far_second_end_control_pose(const Pose<T>& sn, const Pose<T>& sn1, const Vec3<T>& reference_point,
-                                    const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
-                                    const Vec3<T>& acceleration, const Vec3<T>& angular_acceleration,
-                                    const Same<T>& rate, const SecondEndRates& second,
-                                    EndRoot root = EndRoot::positive_cos) {
-  return second_end_control_pose(sn, sn1, reference_point, Vector3<T>(-velocity), Vector3<T>(-angular_velocity),
-                                 acceleration, angular_acceleration, rate, second, root);
-}
-
-template <class T>
-Pose<T> far_second_end_control_pose_family(const Pose<T>& sn, const Pose<T>& sn1, const Vec3<T>& reference_point,
-                                           const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
-                                           const Vec3<T>& acceleration, const Vec3<T>& angular_acceleration,
-                                           const Same<T>& rate, const SecondEndRates& second,
-                                           const EndFreeParts<T>& free) {
-  return second_end_control_pose_family(sn, sn1, reference_point, Vector3<T>(-velocity),
-                                        Vector3<T>(-angular_velocity), acceleration, angular_acceleration, rate,
-                                        second, free);
 }
 
 /// The world-twist rate as a public function: W' for a motion at pose S whose reference point has
@@ -501,24 +472,22 @@ Pose<T> end_control_pose_of(EndSide side, const Pose<T>& s0, const Vec3<T>& refe
              : end_control_pose(s0, reference_point, velocity, angular_velocity, rate, root);
 }
 
-/// S2 (or Sn−2) of an end from S0, S1 there: the family member `free` if set, else the unit
-/// solution with `root`.
+/// S2 (or Sn−2) of an end from S0, S1 there (Sn, Sn−1): the family member `free` if set, else the
+/// unit solution with `root`. The far end is the start construction by time reversal: s(τ) = S(−τ)
+/// has s' = −S', s'' = S'', so (v, Ω) → (−v, −Ω) with (a, α) unchanged.
 template <class T>
-Pose<T> second_end_control_pose_of(EndSide side, const Pose<T>& s0, const Pose<T>& s1, const Vec3<T>& reference_point,
-                                   const Vec3<T>& velocity, const Vec3<T>& angular_velocity,
-                                   const Vec3<T>& acceleration, const Vec3<T>& angular_acceleration,
-                                   const Same<T>& rate, const SecondEndRates& second,
+Pose<T> second_end_control_pose_of(EndSide side, const Pose<T>& s0, const Pose<T>& s1,
+                                   const Vec3<T>& reference_point, const Vec3<T>& velocity,
+                                   const Vec3<T>& angular_velocity, const Vec3<T>& acceleration,
+                                   const Vec3<T>& angular_acceleration, const Same<T>& rate,
+                                   const SecondEndRates& second,
                                    const std::optional<EndFreeParts<Same<T>>>& free, EndRoot root) {
+  const SecondEndChoice<T> which = free ? SecondEndChoice<T>(*free) : SecondEndChoice<T>(root);
   const bool far = side == EndSide::end;
-  if (free)
-    return far ? far_second_end_control_pose_family(s0, s1, reference_point, velocity, angular_velocity, acceleration,
-                                                    angular_acceleration, rate, second, *free)
-               : second_end_control_pose_family(s0, s1, reference_point, velocity, angular_velocity, acceleration,
-                                                angular_acceleration, rate, second, *free);
-  return far ? far_second_end_control_pose(s0, s1, reference_point, velocity, angular_velocity, acceleration,
-                                           angular_acceleration, rate, second, root)
-             : second_end_control_pose(s0, s1, reference_point, velocity, angular_velocity, acceleration,
-                                       angular_acceleration, rate, second, root);
+  return second_end_control_pose(s0, s1, reference_point,
+                                 far ? Vector3<T>(-velocity) : Vector3<T>(velocity),
+                                 far ? Vector3<T>(-angular_velocity) : Vector3<T>(angular_velocity),
+                                 acceleration, angular_acceleration, rate, second, which);
 }
 
 }  // namespace g4motion::fitting

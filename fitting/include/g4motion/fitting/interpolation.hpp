@@ -120,9 +120,9 @@ struct InterpolationOptions {
   /// parts of S̄0S1 (resp. S̄nSn−1) are these instead of the unit root; meets any |Ω|.
   std::optional<EndFreeParts<double>> start_free;
   std::optional<EndFreeParts<double>> end_free;
-  /// The family past Theorem 5.1 (end_construction.hpp, second_end_control_pose_family): when
-  /// set, the scalar and εω parts of S0⁻¹S2 (resp. Sn⁻¹Sn−2) at an end with an acceleration; unset:
-  /// the unit solution with the scalar of the sign start_root / end_root.
+  /// The family past Theorem 5.1 (end_construction.hpp, second_end_control_pose with a
+  /// SecondEndChoice): when set, the scalar and εω parts of S0⁻¹S2 (resp. Sn⁻¹Sn−2) at an end with
+  /// an acceleration; unset: the unit solution with the scalar of the sign start_root / end_root.
   std::optional<EndFreeParts<double>> start_second_free;
   std::optional<EndFreeParts<double>> end_second_free;
   SignRule sign_rule = SignRule::as_given;
