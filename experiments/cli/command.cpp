@@ -27,6 +27,16 @@ std::optional<int> Command::parse(const Args& args, std::ostream& out, std::ostr
   return std::nullopt;
 }
 
+std::optional<int> Command::parse_options_only(const Args& args, std::ostream& out,
+                                               std::ostream& err) {
+  app_.allow_extras();  // reported below, with the first one named
+  if (const std::optional<int> status = parse(args, out, err)) return status;
+  if (!app_.remaining().empty()) {
+    return usage_error("unexpected argument '" + app_.remaining().front() + "'", err);
+  }
+  return std::nullopt;
+}
+
 int Command::usage_error(const std::string& message, std::ostream& err) const {
   err << "g4motion " << name_ << ": " << message << '\n' << usage_;
   return static_cast<int>(io::ExitStatus::invalid_input);

@@ -26,6 +26,9 @@ class Command {
   /// Parses `args`. Returns std::nullopt to go on, or the status to exit with: 0 after printing the
   /// usage for -h/--help, 2 after "g4motion NAME: MESSAGE" and the usage on err for a usage error.
   std::optional<int> parse(const Args& args, std::ostream& out, std::ostream& err);
+  /// parse() for a command that takes only its options: an argument that is none of them is a
+  /// usage error naming the first one ("unexpected argument 'X'").
+  std::optional<int> parse_options_only(const Args& args, std::ostream& out, std::ostream& err);
 
   /// A usage error found after parsing: prints as parse() does, returns 2.
   int usage_error(const std::string& message, std::ostream& err) const;

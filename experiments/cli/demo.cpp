@@ -15,20 +15,17 @@ namespace g4motion::cli {
 namespace {
 
 constexpr const char* kHelp =
-    "usage: g4motion demo\n"
-    "Print Lemma 2.4 (i) and (ii) of Mullineux, Cripps & Cross (CAGD 2018) evaluated exactly\n"
-    "(rational coefficients, Laurent series in eps) on a rational rotor and translators, with\n"
-    "the checks that each printed identity holds. Exit status 0 when every check passes.\n";
+    R"(usage: g4motion demo
+Print Lemma 2.4 (i) and (ii) of Mullineux, Cripps & Cross (CAGD 2018) evaluated exactly
+(rational coefficients, Laurent series in eps) on a rational rotor and translators, with
+the checks that each printed identity holds. Exit status 0 when every check passes.
+)";
 
 }  // namespace
 
 int run_demo(const Args& args, std::ostream& out, std::ostream& err) {
   Command cmd("demo", kHelp);
-  cmd.app().allow_extras();  // reported below, with the first one named
-  if (const std::optional<int> status = cmd.parse(args, out, err)) return *status;
-  if (!cmd.app().remaining().empty()) {
-    return cmd.usage_error("unexpected argument '" + cmd.app().remaining().front() + "'", err);
-  }
+  if (const std::optional<int> status = cmd.parse_options_only(args, out, err)) return *status;
   const experiments::DemoReport report = experiments::lemma_2_4_demo();
   for (const std::string& line : report.lines) out << line << '\n';
   return report.all_passed() ? 0 : 1;

@@ -23,18 +23,18 @@ namespace g4motion::cli {
 namespace {
 
 constexpr const char* kReproduceUsage =
-    "usage: g4motion reproduce [--examples FILE] [--out DIR] [--figures] [--script FILE]\n"
-    "  Solve the examples of Mullineux, Cripps & Cross (2018) with `g4motion solve` and write\n"
-    "  DIR/results.json and DIR/report.md (printed vs computed control poses, derived properties\n"
-    "  exactly and by finite differences with h = 0.001, slerp and matrix-method baselines,\n"
-    "  and every method of `g4motion compare` with its metrics and energy ratios to the optimum).\n"
-    "  --examples  default papers/mullineux2018/examples.json (relative to the current directory)\n"
-    "  --out       default papers/mullineux2018\n"
-    "  --figures   also run /usr/bin/python3 scripts/figures.py (matplotlib) for "
-    "DIR/figures/*.png\n"
-    "  --script    the figures script (default scripts/figures.py of $G4MOTION_SOURCE_DIR, of the\n"
-    "              installation (share/g4motion) or of the source tree g4motion was built from)\n"
-    "exit status: 0 ok, 1 I/O error (or Python/matplotlib missing), 2 invalid input\n";
+    R"(usage: g4motion reproduce [--examples FILE] [--out DIR] [--figures] [--script FILE]
+  Solve the examples of Mullineux, Cripps & Cross (2018) with `g4motion solve` and write
+  DIR/results.json and DIR/report.md (printed vs computed control poses, derived properties
+  exactly and by finite differences with h = 0.001, slerp and matrix-method baselines,
+  and every method of `g4motion compare` with its metrics and energy ratios to the optimum).
+  --examples  default papers/mullineux2018/examples.json (relative to the current directory)
+  --out       default papers/mullineux2018
+  --figures   also run /usr/bin/python3 scripts/figures.py (matplotlib) for DIR/figures/*.png
+  --script    the figures script (default scripts/figures.py of $G4MOTION_SOURCE_DIR, of the
+              installation (share/g4motion) or of the source tree g4motion was built from)
+exit status: 0 ok, 1 I/O error (or Python/matplotlib missing), 2 invalid input
+)";
 
 }  // namespace
 
@@ -50,10 +50,7 @@ int run_reproduce(const Args& args, std::ostream& out, std::ostream& err) {
   cmd.app().add_option("--out", out_dir)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   cmd.app().add_option("--script", script)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   cmd.app().add_flag("--figures", figures);
-  cmd.app().allow_extras();  // reported below, with the first one named
-  if (const std::optional<int> status = cmd.parse(args, out, err)) return *status;
-  if (!cmd.app().remaining().empty())
-    return cmd.usage_error("unexpected argument '" + cmd.app().remaining().front() + "'", err);
+  if (const std::optional<int> status = cmd.parse_options_only(args, out, err)) return *status;
   for (const auto& [option, value] :
        {std::pair{"--examples", &examples_path}, std::pair{"--out", &out_dir}})
     if (value->empty()) return cmd.usage_error(std::string(option) + " needs a value", err);

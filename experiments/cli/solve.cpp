@@ -19,11 +19,12 @@ namespace g4motion::cli {
 namespace {
 
 constexpr const char* kSolveUsage =
-    "usage: g4motion solve SPEC.json [-o MOTION.json]\n"
-    "  Build a Bezier or clamped B-spline motion through the poses of SPEC.json meeting its\n"
-    "  velocity and acceleration constraints (Theorem 5.1 at the ends). SPEC '-' reads standard input.\n"
-    "  Without -o the motion file goes to standard output.\n"
-    "exit status: 0 ok, 1 I/O error, 2 invalid input, 3 constraints cannot be met as asked\n";
+    R"(usage: g4motion solve SPEC.json [-o MOTION.json]
+  Build a Bezier or clamped B-spline motion through the poses of SPEC.json meeting its
+  velocity and acceleration constraints (Theorem 5.1 at the ends). SPEC '-' reads standard input.
+  Without -o the motion file goes to standard output.
+exit status: 0 ok, 1 I/O error, 2 invalid input, 3 constraints cannot be met as asked
+)";
 
 }  // namespace
 
