@@ -3,7 +3,8 @@
 // knots of Piegl & Tiller eq. (9.22)), checked against its own constraints, with a few poses and
 // world angular velocities printed, and the vector-kernel instruction set chosen at run time.
 // Exit status 0 only if every pose is met and both end velocities (reference-point velocity and
-// angular velocity) are met to 1e-9.
+// angular velocity, from g4motion::kinematics with the body point written as Eigen users write
+// it, Eigen::Vector3d::Zero()) are met to 1e-9.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include "g4motion/algebra/instruction_set.hpp"
 #include "g4motion/algebra/pose.hpp"
 #include "g4motion/fitting/interpolation.hpp"
+#include "g4motion/motion/kinematics.hpp"
 
 namespace {
 
@@ -58,17 +60,14 @@ int run() {
     worst_pose = std::max(worst_pose, pose_error(m.evaluate(t[k]), poses[k]));
 
   double worst_velocity = 0;
-  const V3 origin = V3::Zero();  // the reference point (BSplineOptions::reference_point default)
   const std::array<const g4motion::fitting::Twist*, 2> twists{&start, &end};
   const std::array<double, 2> ends{t.front(), t.back()};
   for (std::size_t i = 0; i < 2; ++i) {
-    const Pose<double> s = m.evaluate(ends[i]);
-    const Pose<double> ds = m.derivative(ends[i], 1);
-    worst_velocity = std::max(
-        worst_velocity, (g4motion::point_velocity(s, ds, origin) - twists[i]->velocity).norm());
+    // The reference point is the body origin (BSplineOptions::reference_point default).
+    const auto k = g4motion::kinematics(m, ends[i], Eigen::Vector3d::Zero());
+    worst_velocity = std::max(worst_velocity, (k.velocity - twists[i]->velocity).norm());
     worst_velocity =
-        std::max(worst_velocity,
-                 (g4motion::angular_velocity_world(s, ds) - twists[i]->angular_velocity).norm());
+        std::max(worst_velocity, (k.angular_velocity_world - twists[i]->angular_velocity).norm());
   }
 
   for (double u : {0.0, 0.5, 1.5, 2.6, 3.0}) {

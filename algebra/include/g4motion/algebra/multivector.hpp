@@ -647,7 +647,7 @@ Multivector<T> rotor(const Laurent<T>& c, const Laurent<T>& s, const Laurent<T>&
 
 // Rotation through `angle` (right-handed) about the axis (normalized here) through the origin.
 template <class T>
-Multivector<T> rotor_angle(const std::array<T, 3>& axis, const T& angle) {
+Multivector<T> rotor_angle(const std::type_identity_t<std::array<T, 3>>& axis, const T& angle) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -667,7 +667,8 @@ Multivector<T> rotor_angle(const std::array<T, 3>& axis, const T& angle) {
 // point at r (conventions.md). Closed form: S = c + s b + ε e0 (c u − s a×u) + ε s (a·u) ω with
 // u = r/2.
 template <class T>
-Multivector<T> pose(const std::array<T, 3>& r, const std::array<T, 3>& axis, const T& angle) {
+Multivector<T> pose(const std::type_identity_t<std::array<T, 3>>& r,
+                    const std::type_identity_t<std::array<T, 3>>& axis, const T& angle) {
   return rotor_angle<T>(axis, angle) * translator<T>(r[0], r[1], r[2]);
 }
 

@@ -406,6 +406,12 @@ Vector3<T> normalized_axis(const Vector3<T>& a) {
     throw std::invalid_argument("axis must be a non-zero finite vector");
   return a / n;
 }
+/// The same for an Eigen expression of a 3-vector (a + b, Vector3d::UnitX(), ...).
+template <class D>
+  requires std::is_base_of_v<Eigen::MatrixBase<D>, D>
+Vector3<typename D::Scalar> normalized_axis(const Eigen::MatrixBase<D>& a) {
+  return normalized_axis(Vector3<typename D::Scalar>(a));
+}
 
 // ---- exp and log (screw motions) --------------------------------------------------------------
 //
@@ -541,7 +547,8 @@ void transform_points(const Pose<T>& s, std::span<const Vector3<T>> in, std::spa
 /// (the idea behind eq. (8)); the Cartesian velocity is (H'_xyz − y H'_w)/H_w. Valid for the
 /// unnormalized additive combinations whose norm S̄S varies.
 template <class T>
-Vector3<T> point_velocity(const Pose<T>& s, const Pose<T>& ds, const Vector3<T>& x) {
+Vector3<T> point_velocity(const Pose<T>& s, const Pose<T>& ds,
+                          const std::type_identity_t<Vector3<T>>& x) {
   Vector4<T> p;
   p << x, T(1);
   const Vector4<T> h = sandwich(s, p, s);

@@ -6,6 +6,8 @@
 // their order of floating-point operations, on which the library's bit-identical results rest.
 #pragma once
 
+#include <type_traits>
+
 #include "g4motion/algebra/eigen_types.hpp"
 
 namespace g4motion {
@@ -47,6 +49,12 @@ inline T dot(const Quaternion<T>& a, const Quaternion<T>& b) {
 template <class T>
 inline Quaternion<T> pure_quaternion(const Vector3<T>& v) {
   return {T(0), v.x(), v.y(), v.z()};
+}
+/// The same for an Eigen expression of a 3-vector.
+template <class D>
+  requires std::is_base_of_v<Eigen::MatrixBase<D>, D>
+Quaternion<typename D::Scalar> pure_quaternion(const Eigen::MatrixBase<D>& v) {
+  return pure_quaternion(Vector3<typename D::Scalar>(v));
 }
 /// The vector part (x, y, z).
 template <class T>

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <stdexcept>
+#include <type_traits>
 
 #include "g4motion/algebra/pose.hpp"
 #include "g4motion/motion/concepts.hpp"
@@ -55,7 +56,8 @@ auto second_difference(F&& f, const T& t, const T& h) {
 /// Finite-difference velocity of the body point x (any EvaluableMotion, concepts.hpp: evaluate()
 /// at t, t ± h, t ± 2h).
 template <EvaluableMotion M, class T = typename M::Scalar>
-Vector3<T> fd_point_velocity(const M& m, const T& t, const Vector3<T>& x, const T& h,
+Vector3<T> fd_point_velocity(const M& m, const T& t, const std::type_identity_t<Vector3<T>>& x,
+                             const std::type_identity_t<T>& h,
                              FiniteDifference scheme) {
   return finite_difference(
       [&](const T& s) -> Vector3<T> { return m.evaluate(s).transform_point(x); }, t, h, scheme);

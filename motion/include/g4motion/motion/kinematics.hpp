@@ -16,6 +16,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "g4motion/algebra/pose.hpp"
 #include "g4motion/motion/common.hpp"
@@ -70,7 +71,7 @@ Vector3<T> angular_acceleration_body(const Pose<T>& s, const Pose<T>& ds, const 
 /// Acceleration of the body point x from S, S', S'' (file comment).
 template <class T>
 Vector3<T> point_acceleration(const Pose<T>& s, const Pose<T>& ds, const Pose<T>& dds,
-                              const Vector3<T>& x) {
+                              const std::type_identity_t<Vector3<T>>& x) {
   Vector4<T> p;
   p << x, T(1);
   const Vector4<T> h = sandwich(s, p, s);
@@ -84,7 +85,8 @@ Vector3<T> point_acceleration(const Pose<T>& s, const Pose<T>& ds, const Pose<T>
 /// Kinematics from S, S', S'' directly.
 template <class T>
 Kinematics<T> kinematics_from_derivatives(const T& t, const PoseDerivatives<T>& d,
-                                          const Vector3<T>& body_point, const T& reference_norm,
+                                          const std::type_identity_t<Vector3<T>>& body_point,
+                                          const std::type_identity_t<T>& reference_norm,
                                           double norm_tolerance = kDefaultNormTolerance) {
   Kinematics<T> k;
   k.t = t;
@@ -111,7 +113,8 @@ Kinematics<T> kinematics_from_derivatives(const T& t, const PoseDerivatives<T>& 
 /// parameter where S̄S ≤ norm_tolerance·m.reference_norm() is flagged `degenerate` (its values may
 /// be huge or non-finite); nothing throws.
 template <Motion M, class T = typename M::Scalar>
-Kinematics<T> kinematics(const M& m, const T& t, const Vector3<T>& body_point = Vector3<T>::Zero(),
+Kinematics<T> kinematics(const M& m, const T& t,
+                         const std::type_identity_t<Vector3<T>>& body_point = Vector3<T>::Zero(),
                          double norm_tolerance = kDefaultNormTolerance) {
   return kinematics_from_derivatives(t, m.evaluate_with_derivatives(t), body_point,
                                      m.reference_norm(), norm_tolerance);

@@ -16,6 +16,7 @@
 #include <concepts>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "g4motion/algebra/pose.hpp"
@@ -31,7 +32,7 @@ inline constexpr int kPathPlotSamples = 101;
 /// The world position of the body point x at t: m.point(t, x) where the motion offers it, else
 /// m.evaluate(t).transform_point(x).
 template <EvaluableMotion M, class T = typename M::Scalar>
-Vector3<T> body_point_at(const M& m, const T& t, const Vector3<T>& x) {
+Vector3<T> body_point_at(const M& m, const T& t, const std::type_identity_t<Vector3<T>>& x) {
   if constexpr (requires {
                   { m.point(t, x) } -> std::convertible_to<Vector3<T>>;
                 }) {
@@ -51,7 +52,7 @@ inline void check_samples(int samples, const char* who) {
 /// The length of the polyline through the positions of the body point x at `samples` equally
 /// spaced parameters of [t0, t1] (a lower bound of the arc length, converging as samples grow).
 template <EvaluableMotion M, class T = typename M::Scalar>
-T path_length(const M& m, const Vector3<T>& x, const T& t0, const T& t1,
+T path_length(const M& m, const std::type_identity_t<Vector3<T>>& x, const T& t0, const T& t1,
               int samples = kPathLengthSamples) {
   motion_detail::check_samples(samples, "path_length");
   T len(0);
@@ -67,7 +68,8 @@ T path_length(const M& m, const Vector3<T>& x, const T& t0, const T& t1,
 /// max over `samples` equally spaced t of [t0, t1] of |a(t)x − b(t)x|: the greatest distance
 /// between the positions of the body point x under two motions at the same parameter.
 template <EvaluableMotion A, EvaluableMotion B, class T = typename A::Scalar>
-T max_path_deviation(const A& a, const B& b, const Vector3<T>& x, const T& t0, const T& t1,
+T max_path_deviation(const A& a, const B& b, const std::type_identity_t<Vector3<T>>& x, const T& t0,
+                     const T& t1,
                      int samples = kPathLengthSamples) {
   motion_detail::check_samples(samples, "max_path_deviation");
   T worst(0);
@@ -86,6 +88,14 @@ T rotation_angle_between(const Matrix3<T>& a, const Matrix3<T>& b) {
   const T c = std::clamp<T>(((a.transpose() * b).trace() - T(1)) / T(2), T(-1), T(1));
   return acos(c);
 }
+/// The same for Eigen expressions of rotation matrices (r1 * r2, m.transpose(), ...).
+template <class A, class B>
+  requires(std::is_base_of_v<Eigen::MatrixBase<A>, A> && std::is_base_of_v<Eigen::MatrixBase<B>, B>)
+typename A::Scalar rotation_angle_between(const Eigen::MatrixBase<A>& a,
+                                          const Eigen::MatrixBase<B>& b) {
+  using T = typename A::Scalar;
+  return rotation_angle_between(Matrix3<T>(a), Matrix3<T>(b));
+}
 
 /// The path of the body point x and of the points x + e_k at unit distance along the body axes,
 /// at `samples` equally spaced parameters of [t0, t1].
@@ -97,7 +107,8 @@ struct SampledPaths {
 };
 
 template <EvaluableMotion M, class T = typename M::Scalar>
-SampledPaths<T> sampled_paths(const M& m, const Vector3<T>& x, const T& t0, const T& t1,
+SampledPaths<T> sampled_paths(const M& m, const std::type_identity_t<Vector3<T>>& x, const T& t0,
+                              const T& t1,
                               int samples = kPathPlotSamples) {
   motion_detail::check_samples(samples, "sampled_paths");
   SampledPaths<T> out;

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -103,7 +104,8 @@ inline double lemma31_coefficient(int n, int i, int j) {
 /// The degree-2n trajectory of the body point x (body coordinates) under the Bézier motion m,
 /// with the control points of Lemma 3.1, on m's domain.
 template <class T>
-RationalBezierCurve<T> point_trajectory(const BezierMotion<T>& m, const Vector3<T>& x) {
+RationalBezierCurve<T> point_trajectory(const BezierMotion<T>& m,
+                                        const std::type_identity_t<Vector3<T>>& x) {
   const int n = m.degree();
   const auto& s = m.control_poses();
   Vector4<T> p;
