@@ -2,13 +2,18 @@
 // (see optimal_motion.hpp).
 #include "g4motion/fitting/optimal_motion.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <numbers>
+#include <optional>
+#include <queue>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -16,6 +21,7 @@
 #include <vector>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <ceres/ceres.h>
 
 #include "g4motion/fitting/ceres_fit.hpp"
@@ -242,11 +248,12 @@ Pose<double> basis_pose(int index) {
 }
 
 /// One Ceres solve on `disc` from the free control poses of `start` (only those are read: the
-/// others follow from the poses, the twists and the free parts `initial`).
+/// others follow from the poses, the twists and the free parts `initial`); with `evaluate_only`
+/// the energy of the start itself (no iteration).
 SolveOutput solve(const Discretisation& disc, const std::vector<PoseConstraint>& poses,
                   const std::vector<bool>& given, const std::vector<Pose<double>>& given_twist,
                   const std::vector<Pose<double>>& start, const FreeParts& initial,
-                  const BodyData& body, const OptimalMotionOptions& options) {
+                  const BodyData& body, const OptimalMotionOptions& options, bool evaluate_only = false) {
   const auto clock_start = std::chrono::steady_clock::now();
   const int d = disc.degree;
   const int m = disc.control_poses();
@@ -379,19 +386,26 @@ SolveOutput solve(const Discretisation& disc, const std::vector<PoseConstraint>&
     }
   }
 
-  ceres::Solver::Options so;
-  // The Jacobian is block-banded (a span's residuals see its d + 1 control poses): sparse normal
-  // Cholesky beats dense QR from ~100 unknowns on, and matches it below.
-  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  so.max_num_iterations = options.max_iterations;
-  so.function_tolerance = options.function_tolerance;
-  so.gradient_tolerance = 1e-14;
-  so.parameter_tolerance = 1e-12;
-  so.logging_type = ceres::SILENT;
-  so.minimizer_progress_to_stdout = false;
-  so.num_threads = 1;
   ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  if (evaluate_only) {
+    double cost = 0;
+    problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
+    summary.initial_cost = summary.final_cost = cost;
+    summary.termination_type = std::isfinite(cost) ? ceres::CONVERGENCE : ceres::FAILURE;
+  } else {
+    ceres::Solver::Options so;
+    // The Jacobian is block-banded (a span's residuals see its d + 1 control poses): sparse
+    // normal Cholesky beats dense QR from ~100 unknowns on, and matches it below.
+    so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    so.max_num_iterations = options.max_iterations;
+    so.function_tolerance = options.function_tolerance;
+    so.gradient_tolerance = 1e-14;
+    so.parameter_tolerance = 1e-12;
+    so.logging_type = ceres::SILENT;
+    so.minimizer_progress_to_stdout = false;
+    so.num_threads = 1;
+    ceres::Solve(so, &problem, &summary);
+  }
 
   SolveOutput out;
   out.control_poses.reserve(static_cast<std::size_t>(m));
@@ -430,6 +444,7 @@ void check_options(const OptimalMotionOptions& o) {
   if (o.quadrature_nodes < 0 || o.quadrature_nodes > kMaxQuadratureNodes)
     bad("quadrature_nodes must be 0 (degree + 1) or in [1, " + std::to_string(kMaxQuadratureNodes) + "]");
   if (o.max_iterations < 1) bad("max_iterations must be at least 1");
+  if (o.max_class_solves < 1) bad("max_class_solves must be at least 1");
   if (!(o.function_tolerance > 0)) bad("function_tolerance must be positive");
   try {
     o.body.validate();
@@ -438,69 +453,433 @@ void check_options(const OptimalMotionOptions& o) {
   }
 }
 
-/// The start motion: screw_bezier (lie_methods.hpp) through the poses with the twists of the
-/// shared rule; where its end steps are infeasible, the chord screws P_k exp((t − t_k) C_k).
-std::function<Pose<double>(double)> start_motion(const MotionProblem& problem) {
-  try {
-    auto screw = std::make_shared<PiecewiseMotion<SlerpMotion<double>>>(screw_bezier(problem));
-    return [screw](double t) { return screw->evaluate(t); };
-  } catch (const ConstraintError&) {
+/// The rotor parts' dot product (scalar, e12, e13, e23): cos of half the relative rotation angle
+/// for unit poses, its sign says whether −b is the nearer lift of b's rotation.
+double rotor_dot(const Pose<double>& a, const Pose<double>& b) {
+  return a[Pose<double>::kScalar] * b[Pose<double>::kScalar] + a[Pose<double>::kE12] * b[Pose<double>::kE12] +
+         a[Pose<double>::kE13] * b[Pose<double>::kE13] + a[Pose<double>::kE23] * b[Pose<double>::kE23];
+}
+
+Pose<double> bivector_part(Pose<double> w) {
+  w[Pose<double>::kScalar] = 0;
+  w[Pose<double>::kOmega] = 0;
+  return w;
+}
+
+/// The problem as the solves need it: unit poses (signs as given), parameters, given twists.
+struct Prepared {
+  std::vector<PoseConstraint> poses;  // normalized, signs as given
+  std::vector<double> t;
+  std::vector<bool> given;
+  std::vector<Pose<double>> given_twist;  // W_k where given, else 0
+  /// The all-short lift: Ŝ_0 = S_0, Ŝ_{k+1} = ±S_{k+1} with rotor_dot(Ŝ_k, Ŝ_{k+1}) ≥ 0.
+  std::vector<Pose<double>> short_lift;
+  int intervals() const { return static_cast<int>(poses.size()) - 1; }
+};
+
+Prepared prepare(const MotionProblem& problem) {
+  Prepared p;
+  p.poses = problem.poses;
+  for (std::size_t k = 0; k < p.poses.size(); ++k) {
+    PoseConstraint& c = p.poses[k];
+    c.pose = c.pose.normalized();
+    p.t.push_back(c.t);
+    p.given.push_back(c.twist.has_value());
+    p.given_twist.push_back(c.twist ? world_twist_of(c, problem.reference_point) : Pose<double>::zero());
+    p.short_lift.push_back(k == 0 || rotor_dot(p.short_lift.back(), c.pose) >= 0 ? c.pose : -c.pose);
   }
-  std::vector<PoseConstraint> p = problem.poses;
-  std::vector<Pose<double>> chords;
-  for (std::size_t k = 0; k + 1 < p.size(); ++k) chords.push_back(chord_twist(p[k], p[k + 1]));
-  return [p, chords](double t) {
-    std::size_t k = 0;
-    while (k + 2 < p.size() && t >= p[k + 1].t) ++k;
-    return p[k].pose.normalized() * exp(chords[k] * (t - p[k].t));
+  return p;
+}
+
+/// The class of each interval of a lift (one unit pose per constrained pose, signs chosen).
+std::vector<TurnClass> classes_of(const Prepared& p, const std::vector<Pose<double>>& anchors) {
+  std::vector<TurnClass> out;
+  const auto side = [&](std::size_t k) { return rotor_dot(anchors[k], p.short_lift[k]) >= 0; };
+  for (std::size_t k = 0; k + 1 < anchors.size(); ++k)
+    out.push_back(side(k) == side(k + 1) ? TurnClass::short_way : TurnClass::long_way);
+  return out;
+}
+
+/// A start of the search (optimal_motion.hpp): its lift through the poses (anchors P_k and the
+/// class pattern), a sign-carried grid of its values, and the free twists from its derivative.
+struct Start {
+  std::string name;
+  std::function<Pose<double>(double)> pose;
+  std::vector<double> grid_t;
+  std::vector<Pose<double>> grid;  // normalized, signs carried
+  std::vector<Pose<double>> anchors;
+  std::vector<TurnClass> classes;
+  FreeParts free;
+
+  /// The start at t with the sign of the lift (that of the nearest grid value).
+  Pose<double> lifted(double t) const {
+    Pose<double> s = pose(t).normalized();
+    auto it = std::lower_bound(grid_t.begin(), grid_t.end(), t);
+    std::size_t i = static_cast<std::size_t>(it - grid_t.begin());
+    if (i == grid_t.size() || (i > 0 && t - grid_t[i - 1] < grid_t[i] - t)) --i;
+    return rotor_dot(s, grid[i]) >= 0 ? s : -s;
+  }
+};
+
+bool finite_pose(const Pose<double>& s) {
+  for (int c = 0; c < 8; ++c)
+    if (!std::isfinite(s[c])) return false;
+  return s.norm().scalar > 1e-200;
+}
+
+/// Carries the sign of a start along its grid (optimal_motion.hpp: samples 60° of rotation apart
+/// at most) from P_0 = S_0, and reads off its anchors, classes and free twists. Returns nullopt
+/// when the start is not a usable motion through the poses (non-finite, zero norm, missing a pose
+/// rotation by more than 60°, or turning too fast for the grid).
+std::optional<Start> track(const Prepared& p, std::string name, std::function<Pose<double>(double)> f) {
+  Start st;
+  st.name = std::move(name);
+  st.pose = std::move(f);
+  constexpr int kSamples = 32;
+  constexpr int kMaxDepth = 12;
+  const double cos_half_step = std::cos(std::numbers::pi / 6);  // a 60° rotation between samples
+  const auto value = [&](double t) -> std::optional<Pose<double>> {
+    const Pose<double> s = st.pose(t);
+    if (!finite_pose(s)) return std::nullopt;
+    return s.normalized();
   };
+  bool ok = true;
+  // Appends the lifted samples of (a, b], refining where consecutive samples turn too far.
+  std::function<void(double, double, int)> refine = [&](double a, double b, int depth) {
+    if (!ok) return;
+    const std::optional<Pose<double>> vb = value(b);
+    if (!vb) {
+      ok = false;
+      return;
+    }
+    const Pose<double>& last = st.grid.back();
+    const double dot = rotor_dot(last, *vb);
+    if (std::abs(dot) < cos_half_step) {
+      if (depth >= kMaxDepth) {
+        ok = false;
+        return;
+      }
+      refine(a, 0.5 * (a + b), depth + 1);
+      refine(0.5 * (a + b), b, depth + 1);
+      return;
+    }
+    st.grid_t.push_back(b);
+    st.grid.push_back(dot >= 0 ? *vb : -*vb);
+  };
+  const std::size_t n = p.poses.size();
+  for (std::size_t k = 0; k < n && ok; ++k) {
+    const Pose<double>& sk = p.poses[k].pose;
+    if (k == 0) {
+      const std::optional<Pose<double>> v0 = value(p.t[0]);
+      if (!v0) return std::nullopt;
+      st.grid_t.push_back(p.t[0]);
+      st.grid.push_back(rotor_dot(*v0, sk) >= 0 ? *v0 : -*v0);
+    } else {
+      for (int i = 1; i <= kSamples && ok; ++i) {
+        const double a = p.t[k - 1] + (p.t[k] - p.t[k - 1]) * (static_cast<double>(i - 1) / kSamples);
+        const double b = i == kSamples ? p.t[k] : p.t[k - 1] + (p.t[k] - p.t[k - 1]) * (static_cast<double>(i) / kSamples);
+        refine(a, b, 0);
+      }
+    }
+    if (!ok) break;
+    const double dot = rotor_dot(st.grid.back(), sk);
+    if (std::abs(dot) < cos_half_step) return std::nullopt;  // the start misses the pose
+    st.anchors.push_back(dot >= 0 ? sk : -sk);
+  }
+  if (!ok) return std::nullopt;
+  st.classes = classes_of(p, st.anchors);
+  // The free twists: W_k = P̄_k S′(t_k) by a central difference (one-sided at t_0 and t_N).
+  st.free.twist.resize(n);
+  st.free.left.assign(n, {0, 0});
+  st.free.right.assign(n, {0, 0});
+  for (std::size_t k = 0; k < n; ++k) {
+    Pose<double> w = p.given_twist[k];
+    if (!p.given[k]) {
+      const double h = 1e-6 * (p.t.back() - p.t.front());
+      const double a = k == 0 ? p.t[k] : p.t[k] - h, b = k + 1 == n ? p.t[k] : p.t[k] + h;
+      w = bivector_part(st.anchors[k].reverse() * (st.lifted(b) - st.lifted(a)) / (b - a));
+    }
+    for (int i = 0; i < 6; ++i) st.free.twist[k][static_cast<std::size_t>(i)] = w[i + 1];
+    for (int i = 0; i < 6; ++i)
+      if (!std::isfinite(w[i + 1])) return std::nullopt;
+  }
+  return st;
+}
+
+/// The Lie–Hermite start of a class pattern (optimal_motion.hpp): P_k exp(x(t)) with x the cubic
+/// Hermite from 0 to log(P̄_k P_{k+1}) with slopes W_k, W_{k+1}. Throws std::domain_error where
+/// the pattern turns through 2π (no unique logarithm).
+std::function<Pose<double>(double)> lie_hermite(const Prepared& p, const std::vector<TurnClass>& classes) {
+  const std::size_t n = p.poses.size();
+  std::vector<Pose<double>> anchors{p.poses[0].pose};
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const Pose<double>& next = p.poses[k + 1].pose;
+    const bool flip = (rotor_dot(anchors[k], next) < 0) != (classes[k] == TurnClass::long_way);
+    anchors.push_back(flip ? -next : next);
+  }
+  std::vector<Pose<double>> chord, twist(n);
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    chord.push_back(bivector_part(log(anchors[k].reverse() * anchors[k + 1])));
+  for (std::size_t k = 0; k < n; ++k) {
+    if (p.given[k]) {
+      twist[k] = p.given_twist[k];
+    } else if (k == 0) {
+      twist[k] = chord[0] / (p.t[1] - p.t[0]);
+    } else if (k + 1 == n) {
+      twist[k] = chord[k - 1] / (p.t[k] - p.t[k - 1]);
+    } else {  // the Bessel tangent of problem.hpp on the pattern's chords
+      const double left = p.t[k] - p.t[k - 1], right = p.t[k + 1] - p.t[k];
+      twist[k] = (chord[k - 1] * (right / left) + chord[k] * (left / right)) / (left + right);
+    }
+  }
+  const std::vector<double> t = p.t;
+  return [anchors, chord, twist, t](double u) {
+    std::size_t k = 0;
+    while (k + 2 < t.size() && u >= t[k + 1]) ++k;
+    const double h = t[k + 1] - t[k], s = (u - t[k]) / h;
+    const double h10 = s * (s * (s - 2) + 1), h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+    const Pose<double> x = twist[k] * (h10 * h) + chord[k] * h01 + twist[k + 1] * (h11 * h);
+    return anchors[k] * exp(x);
+  };
+}
+
+/// The per-interval terms of the bound (optimal_motion.hpp): [short, long] for each interval.
+std::vector<std::array<double, 2>> interval_bounds(const Prepared& p, const Body& body) {
+  const Eigen::SelfAdjointEigenSolver<Matrix3<double>> eig(body.inertia);
+  const double lmin = eig.eigenvalues().minCoeff(), lmax = eig.eigenvalues().maxCoeff();
+  const double scale = lmin / (lmax * lmax);
+  const std::size_t n = p.poses.size();
+  std::vector<double> momentum(n);     // |I ω_k| where given
+  std::vector<Vector3<double>> c(n), vc(n);  // the centre and its velocity
+  for (std::size_t k = 0; k < n; ++k) {
+    const Pose<double>& s = p.poses[k].pose;
+    c[k] = s.transform_point(body.centre);
+    if (p.given[k]) {
+      const Pose<double> ds = s * p.given_twist[k];
+      momentum[k] = (body.inertia * angular_velocity_body(s, ds)).norm();
+      vc[k] = point_velocity(s, ds, body.centre);
+    }
+  }
+  std::vector<std::array<double, 2>> out;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double h = p.t[k + 1] - p.t[k];
+    const Vector3<double> dc = c[k + 1] - c[k];
+    double centre = 0;
+    if (p.given[k] && p.given[k + 1]) {
+      centre = 4 / h * (vc[k].squaredNorm() + vc[k].dot(vc[k + 1]) + vc[k + 1].squaredNorm()) -
+               12 / (h * h) * (vc[k] + vc[k + 1]).dot(dc) + 12 / (h * h * h) * dc.squaredNorm();
+    } else if (p.given[k] || p.given[k + 1]) {
+      const Vector3<double> v = p.given[k] ? vc[k] : vc[k + 1];
+      centre = 3 * (dc - v * h).squaredNorm() / (h * h * h);
+    }
+    centre = body.mass * std::max(0.0, centre);
+    const double cos_half = std::min(1.0, std::abs(rotor_dot(p.poses[k].pose, p.poses[k + 1].pose)));
+    const double theta = 2 * std::acos(cos_half);
+    std::array<double, 2> b{};
+    for (int cls = 0; cls < 2; ++cls) {
+      const double big_lambda = lmin * (cls == 0 ? theta : 2 * std::numbers::pi - theta);
+      double rot = 0;
+      if (p.given[k] && p.given[k + 1]) {
+        const double a = momentum[k], e = momentum[k + 1];
+        const double gap = std::max(0.0, big_lambda - 0.5 * (a + e) * h);
+        rot = (e - a) * (e - a) / h + 12 * gap * gap / (h * h * h);
+      } else if (p.given[k] || p.given[k + 1]) {
+        const double a = p.given[k] ? momentum[k] : momentum[k + 1];
+        const double gap = std::max(0.0, big_lambda - a * h);
+        rot = 3 * gap * gap / (h * h * h);
+      }
+      b[static_cast<std::size_t>(cls)] = centre + scale * rot;
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+/// The class patterns in increasing order of bound: the subsets of long intervals by increasing
+/// sum of their increments δ_k = B_k(long) − B_k(short) ≥ 0 (the k smallest subset sums: a heap
+/// whose successors of a subset with largest sorted index i add i + 1 or move i to i + 1, so
+/// every subset is generated once).
+class PatternQueue {
+ public:
+  explicit PatternQueue(const std::vector<std::array<double, 2>>& bounds) {
+    double base = 0;
+    for (const auto& b : bounds) base += b[0];
+    for (std::size_t k = 0; k < bounds.size(); ++k) order_.push_back(k);
+    std::sort(order_.begin(), order_.end(), [&](std::size_t x, std::size_t y) {
+      return bounds[x][1] - bounds[x][0] < bounds[y][1] - bounds[y][0];
+    });
+    for (std::size_t k : order_) delta_.push_back(std::max(0.0, bounds[k][1] - bounds[k][0]));
+    heap_.push({base, -1, {}});
+  }
+  bool empty() const { return heap_.empty(); }
+  double next_bound() const { return heap_.top().sum; }
+  /// The next pattern (one class per interval) and its bound.
+  std::pair<std::vector<TurnClass>, double> pop() {
+    const Entry e = heap_.top();
+    heap_.pop();
+    const int m = static_cast<int>(delta_.size());
+    if (e.last + 1 < m) {
+      const auto next = static_cast<std::size_t>(e.last + 1);
+      Entry add{e.sum + delta_[next], e.last + 1, e.members};
+      add.members.push_back(next);
+      heap_.push(add);
+      if (e.last >= 0) {
+        Entry move{e.sum - delta_[static_cast<std::size_t>(e.last)] + delta_[next], e.last + 1, e.members};
+        move.members.back() = next;
+        heap_.push(move);
+      }
+    }
+    std::vector<TurnClass> classes(delta_.size(), TurnClass::short_way);
+    for (std::size_t i : e.members) classes[order_[i]] = TurnClass::long_way;
+    return {classes, e.sum};
+  }
+
+ private:
+  struct Entry {
+    double sum;
+    int last;  // the largest sorted index in members, −1 for none
+    std::vector<std::size_t> members;
+    bool operator<(const Entry& o) const { return sum > o.sum; }  // a min-heap
+  };
+  std::vector<std::size_t> order_;
+  std::vector<double> delta_;
+  std::priority_queue<Entry> heap_;
+};
+
+/// A start projected on the spline space: its free control poses at the Greville abscissae.
+std::vector<Pose<double>> sampled_start(const Discretisation& disc, const Start& s) {
+  std::vector<Pose<double>> out;
+  for (int j = 0; j < disc.control_poses(); ++j) out.push_back(s.lifted(disc.greville(j)));
+  return out;
+}
+
+/// The poses of the problem with the signs of a lift.
+std::vector<PoseConstraint> with_anchors(const Prepared& p, const std::vector<Pose<double>>& anchors) {
+  std::vector<PoseConstraint> out = p.poses;
+  for (std::size_t k = 0; k < out.size(); ++k) out[k].pose = anchors[k];
+  return out;
 }
 
 }  // namespace
 
+std::string turn_classes_text(const std::vector<TurnClass>& classes) {
+  std::string out;
+  for (const TurnClass c : classes) {
+    if (!out.empty()) out += ';';
+    out += c == TurnClass::short_way ? "short" : "long";
+  }
+  return out;
+}
+
+double class_energy_bound(const MotionProblem& problem, const Body& body, const std::vector<TurnClass>& classes) {
+  validate_constraints(problem.poses);
+  if (classes.size() + 1 != problem.poses.size())
+    throw ConstraintError(Kind::invalid, "class_energy_bound: one class per interval is needed");
+  const Prepared p = prepare(problem);
+  const auto bounds = interval_bounds(p, body);
+  double sum = 0;
+  for (std::size_t k = 0; k < classes.size(); ++k) sum += bounds[k][classes[k] == TurnClass::long_way ? 1 : 0];
+  return sum;
+}
+
 OptimalMotionResult zefran_kumar(const MotionProblem& problem, const OptimalMotionOptions& options) {
   validate_constraints(problem.poses);
   check_options(options);
-  std::vector<PoseConstraint> filled;
-  std::function<Pose<double>(double)> start;
-  try {
-    filled = with_twists(problem);
-    start = start_motion(problem);
-  } catch (const std::domain_error& e) {
-    throw ConstraintError(Kind::singular, std::string("zefran_kumar: no start motion (") + e.what() + ")");
-  }
-  const std::size_t count = problem.poses.size();
-  std::vector<PoseConstraint> poses = problem.poses;
-  std::vector<bool> given(count);
-  std::vector<Pose<double>> given_twist(count, Pose<double>::zero());
-  FreeParts initial;
-  initial.twist.resize(count);
-  initial.left.assign(count, {0, 0});
-  initial.right.assign(count, {0, 0});
-  std::vector<double> params;
-  for (std::size_t k = 0; k < count; ++k) {
-    poses[k].pose = poses[k].pose.normalized();
-    params.push_back(poses[k].t);
-    given[k] = problem.poses[k].twist.has_value();
-    const Pose<double> w = world_twist_of(filled[k], problem.reference_point);
-    if (given[k]) given_twist[k] = w;
-    for (int i = 0; i < 6; ++i) initial.twist[k][static_cast<std::size_t>(i)] = w[i + 1];
-  }
+  const Prepared p = prepare(problem);
   const BodyData body = body_data(options.body);
+  const Discretisation coarse(options.degree, options.spans_per_interval, p.t);
+  const double inf = std::numeric_limits<double>::infinity();
 
-  const Discretisation coarse(options.degree, options.spans_per_interval, params);
-  // The start's free control poses: the start motion at the Greville abscissae, normalized.
-  std::vector<Pose<double>> sampled;
-  for (int j = 0; j < coarse.control_poses(); ++j) sampled.push_back(start(coarse.greville(j)).normalized());
-  SolveOutput first = solve(coarse, poses, given, given_twist, sampled, initial, body, options);
+  // The starts given and screw_bezier, tracked; the energy of each in the spline space.
+  struct Candidate {
+    Start start;
+    double energy;
+  };
+  std::deque<Candidate> candidates;  // a deque: references stay valid as starts are added
+  double best_energy = inf;
+  const auto add = [&](std::string name, std::function<Pose<double>(double)> f) -> const Candidate* {
+    std::optional<Start> s;
+    try {
+      s = track(p, std::move(name), std::move(f));
+    } catch (const std::exception&) {  // a start that cannot be evaluated is no start
+    }
+    if (!s) return nullptr;
+    double e = inf;
+    try {
+      e = solve(coarse, with_anchors(p, s->anchors), p.given, p.given_twist, sampled_start(coarse, *s), s->free, body,
+                options, true)
+              .summary.final_energy;
+    } catch (const ConstraintError&) {
+    }
+    if (!std::isfinite(e)) return nullptr;
+    best_energy = std::min(best_energy, e);
+    candidates.push_back({std::move(*s), e});
+    return &candidates.back();
+  };
+  for (const InitialMotion& m : options.initial_motions)
+    if (m.pose) add(m.name, m.pose);
+  try {
+    auto screw = std::make_shared<PiecewiseMotion<SlerpMotion<double>>>(screw_bezier(problem));
+    add("screw_bezier", [screw](double t) { return screw->evaluate(t); });
+  } catch (const std::exception&) {  // |Ω| beyond the cubic's reach: the Lie–Hermite starts remain
+  }
+  const std::size_t given_candidates = candidates.size();
+
+  // The patterns by increasing bound; per pattern, a coarse solve from its start of least energy.
+  PatternQueue queue(interval_bounds(p, options.body));
+  std::optional<SolveOutput> best;
+  std::optional<Candidate> best_start;
+  double best_bound = 0;
+  int solves = 0;
+  double popped = 0;
+  bool complete = true;
+  while (!queue.empty()) {
+    if (queue.next_bound() > best_energy * (1 + 1e-8)) break;
+    if (solves >= options.max_class_solves) {
+      complete = false;
+      break;
+    }
+    const auto [classes, bound] = queue.pop();
+    popped += 1;
+    const Candidate* pick = nullptr;
+    for (std::size_t i = 0; i < given_candidates; ++i)
+      if (candidates[i].start.classes == classes && (!pick || candidates[i].energy < pick->energy)) pick = &candidates[i];
+    try {
+      const Candidate* h = add("lie_hermite", lie_hermite(p, classes));
+      if (h && h->start.classes == classes && (!pick || h->energy < pick->energy)) pick = h;
+    } catch (const std::domain_error&) {  // a turn through 2π: only the given starts
+    }
+    if (!pick) continue;
+    const Start& s = pick->start;
+    SolveOutput out = solve(coarse, with_anchors(p, s.anchors), p.given, p.given_twist, sampled_start(coarse, s),
+                            s.free, body, options);
+    ++solves;
+    best_energy = std::min(best_energy, out.summary.final_energy);
+    if (!best || out.summary.final_energy < best->summary.final_energy) {
+      best = std::move(out);
+      best_start = *pick;
+      best_bound = bound;
+    }
+  }
+  if (!best)
+    throw ConstraintError(Kind::singular, "zefran_kumar: no start motion in any homotopy class (every start turns "
+                                          "through 2π or cannot be evaluated)");
+  const std::vector<PoseConstraint> poses = with_anchors(p, best_start->start.anchors);
+  const SolveOutput& first = *best;
   OptimalMotionResult out(BSplineMotion<double>(first.control_poses, coarse.knots, options.degree));
   out.energy = first.summary.final_energy;
   out.solve = first.summary;
+  out.classes = best_start->start.classes;
+  out.start = best_start->start.name;
+  out.class_solves = solves;
+  out.search_complete = complete;
+  out.classes_excluded = complete ? std::ldexp(1.0, p.intervals()) - popped : 0;
+  out.class_bound = best_bound;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out.energy_half_step = nan;
   out.discretisation_error = nan;
   if (options.half_step) {
-    const Discretisation fine(options.degree, 2 * options.spans_per_interval, params);
+    const Discretisation fine(options.degree, 2 * options.spans_per_interval, p.t);
     // The K solution with a knot in the middle of every span is the same motion in the 2K space,
     // with the same W, a and b (inserting u = ½(u_j + u_{j+1}) next to a clamped end puts the new
     // neighbour halfway to the old one: P (1 + (c/2)(W + a + bω))), so the refined solve starts at
@@ -509,7 +888,8 @@ OptimalMotionResult zefran_kumar(const MotionProblem& problem, const OptimalMoti
     const std::vector<double>& knots = coarse.knots;
     for (std::size_t j = 0; j + 1 < knots.size(); ++j)
       if (knots[j] < knots[j + 1]) refined = refined.insert_knot(0.5 * (knots[j] + knots[j + 1]));
-    const SolveOutput second = solve(fine, poses, given, given_twist, refined.control_poses(), first.free, body, options);
+    const SolveOutput second =
+        solve(fine, poses, p.given, p.given_twist, refined.control_poses(), first.free, body, options);
     out.energy_half_step = second.summary.final_energy;
     out.discretisation_error = std::abs(out.energy - out.energy_half_step);
     out.solve_half_step = second.summary;

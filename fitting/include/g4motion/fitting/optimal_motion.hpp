@@ -51,21 +51,72 @@
 // The discretisation error is reported by solving again with 2K spans per interval (started from
 // the K solution) and taking |E_K − E_2K|.
 //
-// The start: screw_bezier (lie_methods.hpp; the shared twist rule of problem.hpp for the missing
-// twists) sampled at the Greville abscissae, or, where its end steps are infeasible, the chord
-// screws of problem.hpp. The optimum is the one in the homotopy class of that start: the poses'
-// signs as given fix which way round (S and −S) each interval turns, as for every other method.
+// THE GLOBAL SEARCH. A motion through the poses lifts to a continuous curve of unit poses (the
+// double cover), and on each interval [t_k, t_{k+1}] the lift from P_k ends at +P_{k+1} or at
+// −P_{k+1}: the two homotopy classes of rotation paths between R_k and R_{k+1} (π₁(SO(3)) = Z₂).
+// The class is a property of the rigid-body motion, not of the signs the problem writes: SHORT
+// when the lift ends at the end pose whose rotor has a non-negative dot product with P_k's (the
+// class of the principal logarithm, turning θ ∈ [0, π]), LONG otherwise (the other way round,
+// 2π − θ, or θ + 2π: 150° and 510° are the two classes of the same pair of rotations). The spline
+// above fixes the class of each interval by the signs of its control poses P_k, so the optimum is
+// searched over the class patterns (one class per interval) and the least energy kept:
+//   1. the starts: every motion of `initial_motions` (e.g. the other methods' motions on the same
+//      problem), screw_bezier through the poses, and for every class pattern the Lie–Hermite start
+//      P_k exp(x(t)), x the cubic Hermite in the Lie algebra with x(t_k) = 0,
+//      x(t_{k+1}) = log(P̄_k P_{k+1}) (signs of the pattern) and end slopes the world twists W_k,
+//      W_{k+1} (given, or where none is given the Bessel mean of the pattern's chords, the rule of
+//      problem.hpp on these signs). A start is sampled on a fine grid and its sign carried
+//      continuously (each sample's sign chosen by a non-negative rotor dot product with the
+//      previous one, the grid refined where two samples turn by more than 60°), which gives its
+//      class pattern and the signs of P_k; its free control poses are its values at the Greville
+//      abscissae with those signs, a free twist its derivative at t_k.
+//   2. The bound. On an interval of length h whose lift turns through at least Θ (θ for the short
+//      class, 2π − θ for the long one; the rotation path of a class is at least the geodesic
+//      distance in it), with f = |Iω| = |L| (L = R I ω the world angular momentum about the
+//      centre): |ḟ| ≤ |L̇| = |I g| ≤ λ_max |g|, so gᵀ I g ≥ (λ_min/λ_max²) ḟ², and
+//      ∫ f ≥ λ_min ∫ |ω| ≥ λ_min Θ. The least ∫ ḟ² with f(0) = a, f(h) = b and ∫ f ≥ Λ is that of a
+//      parabola (the Euler–Lagrange equation of ∫ ḟ² − μ ∫ f: f̈ constant):
+//          B_rot = (λ_min/λ_max²) [ (b − a)²/h + 12 (Λ − (a + b) h/2)₊² / h³ ],  Λ = λ_min Θ,
+//      with a = |I ω(t_k)|, b = |I ω(t_{k+1})| where the problem gives them; with one end free the
+//      least over it, (λ_min/λ_max²)·3 (Λ − a h)₊² / h³; with both free 0. The centre c moves
+//      with the given end velocities whatever the class, and m ∫ |c̈|² is at least the cubic
+//      Hermite energy of c (or 3 |Δc − v h|²/h³ with one end velocity free, 0 with none). The
+//      bound of a pattern is the sum over its intervals (each interval relaxed on its own); it is
+//      exact for a rotation about a fixed principal axis of an isotropic body (the cubic in the
+//      angle). A pattern whose bound exceeds the least energy found so far, E_best (1 + 10⁻⁸)
+//      (the quadrature's allowance), cannot hold a better motion and is not solved.
+//   3. The search: the patterns in increasing order of bound (the k smallest subset sums of the
+//      long-class increments, a heap: every pattern generated once); E_best starts as the least
+//      energy of the starts (each a motion of the spline space meeting every constraint) and
+//      falls with every solve; per pattern not excluded, one coarse (K) solve from its start of
+//      least energy; at most `max_class_solves` patterns (`search_complete` says whether the cap
+//      cut the search). The half-step solve (2K) is run once, on the winner.
+// The result is invariant under S_k ↦ −S_k (the classes, the starts' lifts and the residuals see
+// only the rigid-body problem) up to rounding.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "g4motion/fitting/problem.hpp"
 #include "g4motion/motion/body.hpp"
 #include "g4motion/motion/bspline.hpp"
 
 namespace g4motion::fitting {
+
+/// The homotopy class of one interval's rotation path (file comment): the principal way round
+/// (θ ∈ [0, π]) or the other (2π − θ).
+enum class TurnClass { short_way, long_way };
+
+/// A start of the global search (file comment): a motion through the problem's poses, any sign,
+/// any class, need not meet the velocities; `name` is reported when it wins.
+struct InitialMotion {
+  std::string name;
+  std::function<Pose<double>(double)> pose;  ///< S(t) on [t_0, t_N]
+};
 
 struct OptimalMotionOptions {
   Body body;                   ///< default: unit cube, unit mass, centred at the body origin
@@ -79,6 +130,10 @@ struct OptimalMotionOptions {
   /// Keep the free control poses unit (PoseManifold of ceres_fit.hpp) instead of free in all 8
   /// coefficients: slower convergence in K (file comment); for comparison.
   bool unit_control_poses = false;
+  /// Further starts of the global search (file comment), e.g. the other methods' motions.
+  std::vector<InitialMotion> initial_motions;
+  /// At most this many class patterns are solved (file comment).
+  int max_class_solves = 64;
 };
 
 /// What one Ceres solve did.
@@ -110,7 +165,24 @@ struct OptimalMotionResult {
   double residual_angular_velocity = 0;
   OptimalSolveSummary solve;
   std::optional<OptimalSolveSummary> solve_half_step;
+  /// The global search (file comment): the class of each interval of `motion`, the start it was
+  /// solved from ("lie_hermite", "screw_bezier" or an initial motion's name), the patterns solved
+  /// and those the bound excluded, and whether every pattern was either solved or excluded.
+  std::vector<TurnClass> classes;
+  std::string start;
+  int class_solves = 0;
+  double classes_excluded = 0;  ///< a count (a double: 2^N − solved may exceed an int)
+  bool search_complete = true;
+  double class_bound = 0;  ///< the lower bound of the winner's pattern
 };
+
+/// "short;long;…": the classes, one per interval.
+std::string turn_classes_text(const std::vector<TurnClass>& classes);
+
+/// The lower bound of the file comment on the energy of every motion in the class pattern
+/// `classes` (one per interval) through the problem's poses with its given twists.
+double class_energy_bound(const MotionProblem& problem, const Body& body,
+                          const std::vector<TurnClass>& classes);
 
 /// The covariant acceleration integrand as a residual vector (√m c̈, Lᵀ g) at one parameter from
 /// S, S′, S″ (file comment), for any scalar (double or a ceres::Jet); its squared norm is
