@@ -12,6 +12,8 @@
 #include <thread>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "g4motion/motion/kinematics.hpp"
 #include "g4motion/motion/path_metrics.hpp"
 
@@ -115,14 +117,25 @@ MethodProfile profile_of(const std::string& method, const AnyMotion& m,
 }
 
 // What the rows of one problem say against the reference optimum's row (when it was run and
-// succeeded): the energy ratios.
+// succeeded): first its invariant (compare.hpp) — no other row that meets the constraints is
+// below it beyond its discretisation error and the quadrature's allowance, else the optimum's row
+// fails with the reason — then the energy ratios.
 void relate_to_optimum(ProblemResult& result) {
   const Method* optimum = method_with(MethodRole::reference_optimum);
   if (!optimum) return;
   const auto z = std::find_if(result.rows.begin(), result.rows.end(), [&](const MethodRow& r) {
     return r.method == optimum->name && r.ok;
   });
-  if (z != result.rows.end() && z->energy_acc > 0)
+  if (z == result.rows.end()) return;
+  const double allowance = z->energy_error.value_or(0.0) + kOptimumEnergyTolerance * z->energy_acc;
+  for (const MethodRow& r : result.rows)
+    if (&r != &*z && r.ok && r.meets_constraints && r.energy_acc < z->energy_acc - allowance) {
+      fail(*z, fmt::format("the optimum is above {} beyond its error: energy {:.10g} > {:.10g} + {:.3g} "
+                           "(energy_error + {:g} relative for the quadrature)",
+                           r.method, z->energy_acc, r.energy_acc, allowance, kOptimumEnergyTolerance));
+      return;
+    }
+  if (z->energy_acc > 0)
     for (MethodRow& r : result.rows)
       if (r.ok) r.energy_ratio = r.energy_acc / z->energy_acc;
 }
@@ -172,6 +185,7 @@ ProblemResult compare_problem(const CompareProblem& problem, const std::vector<s
       row.construct_us = microseconds_since(start);
       const AnyMotion& m = built.motion;
       row.energy_error = built.energy_error;
+      row.homotopy_classes = built.homotopy_classes;
 
       const ConstraintResiduals<double> res = constraint_residuals(m, targets, ref);
       row.residual_position = res.position;

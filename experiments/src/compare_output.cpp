@@ -97,6 +97,8 @@ std::string results_csv(const std::vector<MethodRow>& rows) {
       out += ',';
       if (v) out += fmt::format("{}", *v + 0.0);  // shortest round trip; -0 as 0
     }
+    out += ',';
+    if (r.ok && r.homotopy_classes) out += csv_field(*r.homotopy_classes);
     out += r.ok ? (r.meets_constraints ? ",1" : ",0") : ",";
     out += r.ok ? ",ok," : ",failed,";
     out += csv_field(r.reason) + '\n';
@@ -142,6 +144,7 @@ std::vector<MethodRow> parse_results_csv(const std::string& text, const std::str
         throw error(column + ": expected a finite number, got '" + v + "'");
       set_row_number(r, column, x);
     }
+    if (!f[columns - 4].empty()) r.homotopy_classes = f[columns - 4];
     const std::string& meets = f[columns - 3];
     r.meets_constraints = meets == "1";
     rows.push_back(std::move(r));

@@ -51,7 +51,7 @@ const std::vector<std::string>& results_columns() {
   static const std::vector<std::string> columns = [] {
     std::vector<std::string> c{"problem", "method"};
     c.insert(c.end(), numeric_columns().begin(), numeric_columns().end());
-    c.insert(c.end(), {"meets_constraints", "status", "reason"});
+    c.insert(c.end(), {"homotopy_classes", "meets_constraints", "status", "reason"});
     return c;
   }();
   return columns;

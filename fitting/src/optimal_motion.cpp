@@ -17,6 +17,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -445,6 +446,7 @@ void check_options(const OptimalMotionOptions& o) {
     bad("quadrature_nodes must be 0 (degree + 1) or in [1, " + std::to_string(kMaxQuadratureNodes) + "]");
   if (o.max_iterations < 1) bad("max_iterations must be at least 1");
   if (o.max_class_solves < 1) bad("max_class_solves must be at least 1");
+  if (o.exhaustive_intervals < 1) bad("exhaustive_intervals must be at least 1");
   if (!(o.function_tolerance > 0)) bad("function_tolerance must be positive");
   try {
     o.body.validate();
@@ -606,10 +608,13 @@ std::optional<Start> track(const Prepared& p, std::string name, std::function<Po
   return st;
 }
 
-/// The Lie–Hermite start of a class pattern (optimal_motion.hpp): P_k exp(x(t)) with x the cubic
-/// Hermite from 0 to log(P̄_k P_{k+1}) with slopes W_k, W_{k+1}. Throws std::domain_error where
-/// the pattern turns through 2π (no unique logarithm).
-std::function<Pose<double>(double)> lie_hermite(const Prepared& p, const std::vector<TurnClass>& classes) {
+/// The Hermite start of a class pattern (optimal_motion.hpp): the rotor Q_k exp(y(t)), y the cubic
+/// Hermite in the rotation bivectors from 0 to log(Q̄_k Q_{k+1}) (the rotors of the pattern's
+/// signs) with slopes the rotation parts of W_k, W_{k+1}, and the reference point on the cubic
+/// Hermite of its positions and velocities. Throws std::domain_error where the pattern turns
+/// through 2π (no unique logarithm).
+std::function<Pose<double>(double)> hermite_start(const Prepared& p, const std::vector<TurnClass>& classes,
+                                                  const Vector3<double>& ref) {
   const std::size_t n = p.poses.size();
   std::vector<Pose<double>> anchors{p.poses[0].pose};
   for (std::size_t k = 0; k + 1 < n; ++k) {
@@ -617,29 +622,53 @@ std::function<Pose<double>(double)> lie_hermite(const Prepared& p, const std::ve
     const bool flip = (rotor_dot(anchors[k], next) < 0) != (classes[k] == TurnClass::long_way);
     anchors.push_back(flip ? -next : next);
   }
-  std::vector<Pose<double>> chord, twist(n);
-  for (std::size_t k = 0; k + 1 < n; ++k)
-    chord.push_back(bivector_part(log(anchors[k].reverse() * anchors[k + 1])));
+  const Quaternion<double> zero{0, 0, 0, 0};
+  std::vector<Pose<double>> rotor, chord, slope(n);
+  std::vector<Vector3<double>> x, v(n);
+  for (const Pose<double>& a : anchors) {
+    rotor.push_back(Pose<double>::from_quats(a.real_quat(), zero));
+    x.push_back(a.transform_point(ref));
+  }
+  for (std::size_t k = 0; k + 1 < n; ++k) chord.push_back(bivector_part(log(rotor[k].reverse() * rotor[k + 1])));
+  const auto rotation_part = [&](Pose<double> w) {
+    for (const int i : {Pose<double>::kScalar, Pose<double>::kE01, Pose<double>::kE02, Pose<double>::kE03,
+                        Pose<double>::kOmega})
+      w[i] = 0;
+    return w;
+  };
   for (std::size_t k = 0; k < n; ++k) {
     if (p.given[k]) {
-      twist[k] = p.given_twist[k];
-    } else if (k == 0) {
-      twist[k] = chord[0] / (p.t[1] - p.t[0]);
+      slope[k] = rotation_part(p.given_twist[k]);
+      v[k] = p.poses[k].twist->velocity;
+      continue;
+    }
+    // The Bessel tangent of problem.hpp (the one chord at an end) on the pattern's chords.
+    const double left = k > 0 ? p.t[k] - p.t[k - 1] : 0, right = k + 1 < n ? p.t[k + 1] - p.t[k] : 0;
+    const Pose<double> cl = k > 0 ? chord[k - 1] / left : Pose<double>::zero();
+    const Pose<double> cr = k + 1 < n ? chord[k] / right : Pose<double>::zero();
+    const Vector3<double> xl = k > 0 ? Vector3<double>((x[k] - x[k - 1]) / left) : Vector3<double>::Zero();
+    const Vector3<double> xr = k + 1 < n ? Vector3<double>((x[k + 1] - x[k]) / right) : Vector3<double>::Zero();
+    if (k == 0) {
+      slope[k] = cr;
+      v[k] = xr;
     } else if (k + 1 == n) {
-      twist[k] = chord[k - 1] / (p.t[k] - p.t[k - 1]);
-    } else {  // the Bessel tangent of problem.hpp on the pattern's chords
-      const double left = p.t[k] - p.t[k - 1], right = p.t[k + 1] - p.t[k];
-      twist[k] = (chord[k - 1] * (right / left) + chord[k] * (left / right)) / (left + right);
+      slope[k] = cl;
+      v[k] = xl;
+    } else {
+      slope[k] = (cl * right + cr * left) / (left + right);
+      v[k] = (xl * right + xr * left) / (left + right);
     }
   }
   const std::vector<double> t = p.t;
-  return [anchors, chord, twist, t](double u) {
+  return [rotor, chord, slope, x, v, t, ref](double u) {
     std::size_t k = 0;
     while (k + 2 < t.size() && u >= t[k + 1]) ++k;
     const double h = t[k + 1] - t[k], s = (u - t[k]) / h;
-    const double h10 = s * (s * (s - 2) + 1), h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
-    const Pose<double> x = twist[k] * (h10 * h) + chord[k] * h01 + twist[k + 1] * (h11 * h);
-    return anchors[k] * exp(x);
+    const double h00 = 1 + s * s * (2 * s - 3), h10 = s * (s * (s - 2) + 1), h01 = s * s * (3 - 2 * s),
+                 h11 = s * s * (s - 1);
+    const Pose<double> q = rotor[k] * exp(slope[k] * (h10 * h) + chord[k] * h01 + slope[k + 1] * (h11 * h));
+    const Vector3<double> position = h00 * x[k] + (h10 * h) * v[k] + h01 * x[k + 1] + (h11 * h) * v[k + 1];
+    return q * Pose<double>::translation(position - q.transform_point(ref));
   };
 }
 
@@ -782,33 +811,67 @@ double class_energy_bound(const MotionProblem& problem, const Body& body, const 
   return sum;
 }
 
-OptimalMotionResult zefran_kumar(const MotionProblem& problem, const OptimalMotionOptions& options) {
-  validate_constraints(problem.poses);
-  check_options(options);
-  const Prepared p = prepare(problem);
-  const BodyData body = body_data(options.body);
+namespace {
+
+/// The screening solves of the search (optimal_motion.hpp): at most this many iterations, to this
+/// relative cost decrease; the patterns within kScreenMargin of the least screened energy are
+/// then solved to options.function_tolerance.
+constexpr int kScreenIterations = 10;
+constexpr double kScreenTolerance = 1e-6;
+constexpr double kScreenMargin = 0.1;
+
+/// The search over one segment of the problem (poses k0 … k1, no given twist strictly inside).
+struct SegmentResult {
+  SolveOutput out;
+  double energy = 0;  // checked_energy of out
+  Start start;
+  double bound = 0;
+  int solves = 0;
+  double excluded = 0;
+  bool complete = true;
+};
+
+/// The energy of a solve's spline by metrics.hpp on a finer rule than the solver's (2 panels of
+/// 2(d + 1) nodes per span): the key by which starts and patterns are compared, so that a curve
+/// that rushes between the solver's nodes is not taken for a better one.
+double checked_energy(const Discretisation& disc, const SolveOutput& out, const Body& body) {
+  const BSplineMotion<double> m(out.control_poses, disc.knots, disc.degree);
+  const double e = covariant_acceleration_energy(m, body, Quadrature{2, std::min(2 * (disc.degree + 1), kMaxQuadratureNodes)});
+  return std::isfinite(e) ? std::max(e, out.summary.final_energy) : std::numeric_limits<double>::infinity();
+}
+
+/// The search of optimal_motion.hpp over the class patterns of `sub` (a segment), or over the one
+/// pattern `only`.
+SegmentResult search_segment(const MotionProblem& sub, const std::vector<InitialMotion>& starts,
+                             const BodyData& body, const OptimalMotionOptions& options,
+                             const std::vector<TurnClass>* only = nullptr) {
+  const Prepared p = prepare(sub);
   const Discretisation coarse(options.degree, options.spans_per_interval, p.t);
+  OptimalMotionOptions screen = options;
+  screen.function_tolerance = std::max(options.function_tolerance, kScreenTolerance);
+  screen.max_iterations = std::min(options.max_iterations, kScreenIterations);
   const double inf = std::numeric_limits<double>::infinity();
 
-  // The starts given and screw_bezier, tracked; the energy of each in the spline space.
+  // The starts given, tracked on this segment; the energy of each in the spline space.
   struct Candidate {
     Start start;
     double energy;
   };
   std::deque<Candidate> candidates;  // a deque: references stay valid as starts are added
   double best_energy = inf;
-  const auto add = [&](std::string name, std::function<Pose<double>(double)> f) -> const Candidate* {
+  const auto add = [&](const std::string& name, const std::function<Pose<double>(double)>& f) -> const Candidate* {
     std::optional<Start> s;
     try {
-      s = track(p, std::move(name), std::move(f));
+      s = track(p, name, f);
     } catch (const std::exception&) {  // a start that cannot be evaluated is no start
     }
     if (!s) return nullptr;
     double e = inf;
     try {
-      e = solve(coarse, with_anchors(p, s->anchors), p.given, p.given_twist, sampled_start(coarse, *s), s->free, body,
-                options, true)
-              .summary.final_energy;
+      e = checked_energy(coarse,
+                         solve(coarse, with_anchors(p, s->anchors), p.given, p.given_twist, sampled_start(coarse, *s),
+                               s->free, body, options, true),
+                         options.body);
     } catch (const ConstraintError&) {
     }
     if (!std::isfinite(e)) return nullptr;
@@ -816,65 +879,210 @@ OptimalMotionResult zefran_kumar(const MotionProblem& problem, const OptimalMoti
     candidates.push_back({std::move(*s), e});
     return &candidates.back();
   };
-  for (const InitialMotion& m : options.initial_motions)
+  for (const InitialMotion& m : starts)
     if (m.pose) add(m.name, m.pose);
-  try {
-    auto screw = std::make_shared<PiecewiseMotion<SlerpMotion<double>>>(screw_bezier(problem));
-    add("screw_bezier", [screw](double t) { return screw->evaluate(t); });
-  } catch (const std::exception&) {  // |Ω| beyond the cubic's reach: the Lie–Hermite starts remain
-  }
   const std::size_t given_candidates = candidates.size();
 
-  // The patterns by increasing bound; per pattern, a coarse solve from its start of least energy.
-  PatternQueue queue(interval_bounds(p, options.body));
-  std::optional<SolveOutput> best;
-  std::optional<Candidate> best_start;
-  double best_bound = 0;
-  int solves = 0;
+  // The patterns by increasing bound; per pattern, a screening solve from its start of least
+  // energy.
+  struct Screened {
+    SolveOutput out;
+    const Candidate* from;
+    double energy, bound;
+  };
+  std::vector<Screened> screened;
+  const std::vector<std::array<double, 2>> bounds = interval_bounds(p, options.body);
+  PatternQueue queue(bounds);
+  SegmentResult r;
   double popped = 0;
-  bool complete = true;
-  while (!queue.empty()) {
-    if (queue.next_bound() > best_energy * (1 + 1e-8)) break;
-    if (solves >= options.max_class_solves) {
-      complete = false;
+  while (only ? popped == 0 : !queue.empty()) {
+    if (!only && queue.next_bound() > best_energy * (1 + 1e-8)) break;
+    if (r.solves >= options.max_class_solves) {
+      r.complete = false;
       break;
     }
-    const auto [classes, bound] = queue.pop();
+    std::vector<TurnClass> classes;
+    double bound = 0;
+    if (only) {
+      classes = *only;
+      for (std::size_t k = 0; k < classes.size(); ++k) bound += bounds[k][classes[k] == TurnClass::long_way ? 1 : 0];
+    } else {
+      std::tie(classes, bound) = queue.pop();
+    }
     popped += 1;
     const Candidate* pick = nullptr;
     for (std::size_t i = 0; i < given_candidates; ++i)
       if (candidates[i].start.classes == classes && (!pick || candidates[i].energy < pick->energy)) pick = &candidates[i];
     try {
-      const Candidate* h = add("lie_hermite", lie_hermite(p, classes));
+      const Candidate* h = add("hermite", hermite_start(p, classes, sub.reference_point));
       if (h && h->start.classes == classes && (!pick || h->energy < pick->energy)) pick = h;
     } catch (const std::domain_error&) {  // a turn through 2π: only the given starts
     }
     if (!pick) continue;
     const Start& s = pick->start;
     SolveOutput out = solve(coarse, with_anchors(p, s.anchors), p.given, p.given_twist, sampled_start(coarse, s),
-                            s.free, body, options);
-    ++solves;
-    best_energy = std::min(best_energy, out.summary.final_energy);
-    if (!best || out.summary.final_energy < best->summary.final_energy) {
-      best = std::move(out);
-      best_start = *pick;
-      best_bound = bound;
-    }
+                            s.free, body, screen);
+    ++r.solves;
+    const double e = checked_energy(coarse, out, options.body);
+    best_energy = std::min(best_energy, e);
+    screened.push_back({std::move(out), pick, e, bound});
   }
-  if (!best)
+  if (screened.empty())
     throw ConstraintError(Kind::singular, "zefran_kumar: no start motion in any homotopy class (every start turns "
                                           "through 2π or cannot be evaluated)");
-  const std::vector<PoseConstraint> poses = with_anchors(p, best_start->start.anchors);
-  const SolveOutput& first = *best;
+  r.excluded = r.complete && !only ? std::ldexp(1.0, p.intervals()) - popped : 0;
+  r.complete = r.complete && !only;
+  // The patterns within the margin of the least screened energy, solved to the tolerance asked.
+  double least = inf;
+  for (const Screened& c : screened) least = std::min(least, c.energy);
+  double best = inf;
+  for (const Screened& c : screened) {
+    if (!(c.energy <= least * (1 + kScreenMargin))) continue;
+    SolveOutput out = solve(coarse, with_anchors(p, c.from->start.anchors), p.given, p.given_twist,
+                            c.out.control_poses, c.out.free, body, options);
+    const double e = checked_energy(coarse, out, options.body);
+    if (e < best) {
+      best = e;
+      r.energy = e;
+      r.out = std::move(out);
+      r.start = c.from->start;
+      r.bound = c.bound;
+    }
+  }
+  if (!std::isfinite(best))
+    throw ConstraintError(Kind::singular, "zefran_kumar: the solve broke down (a non-finite energy)");
+  return r;
+}
+
+/// A segment of several intervals (file comment of optimal_motion.hpp): the all-short pattern
+/// solved; each interval searched on its own with the twists of that solution at its ends; the
+/// pattern of the intervals' choices solved if it differs; the lesser kept.
+SegmentResult search_chain(const MotionProblem& sub, const std::vector<InitialMotion>& starts,
+                           const BodyData& body, const OptimalMotionOptions& options) {
+  const std::size_t m = sub.poses.size() - 1;
+  if (m <= static_cast<std::size_t>(options.exhaustive_intervals)) return search_segment(sub, starts, body, options);
+  std::vector<TurnClass> pattern(m, TurnClass::short_way);
+  SegmentResult first = search_segment(sub, starts, body, options, &pattern);
+  std::vector<TurnClass> chosen = first.start.classes;
+  int solves = first.solves;
+  double excluded = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    MotionProblem one;
+    one.reference_point = sub.reference_point;
+    for (std::size_t j = k; j <= k + 1; ++j) {
+      PoseConstraint c = sub.poses[j];
+      if (!c.twist) {
+        Pose<double> w = Pose<double>::zero();
+        for (int i = 0; i < 6; ++i) w[i + 1] = first.out.free.twist[j][static_cast<std::size_t>(i)];
+        c.twist = twist_of(first.start.anchors[j], w, sub.reference_point);
+      }
+      one.poses.push_back(c);
+    }
+    const SegmentResult r = search_segment(one, {}, body, options);
+    solves += r.solves;
+    excluded += r.excluded;
+    // The interval's class relative to the first solution's lift: its own lift starts at this
+    // interval's first pose as given, the first solution's at its anchor.
+    const bool same_start = rotor_dot(r.start.anchors[0], first.start.anchors[k]) >= 0;
+    const bool same_end = rotor_dot(r.start.anchors[1], first.start.anchors[k + 1]) >= 0;
+    if (same_start != same_end) chosen[k] = chosen[k] == TurnClass::short_way ? TurnClass::long_way : TurnClass::short_way;
+  }
+  SegmentResult best = std::move(first);
+  if (chosen != best.start.classes) {
+    SegmentResult other = search_segment(sub, starts, body, options, &chosen);
+    solves += other.solves;
+    if (other.energy < best.energy) best = std::move(other);
+  }
+  best.solves = solves;
+  best.excluded = excluded;
+  best.complete = false;
+  return best;
+}
+
+}  // namespace
+
+OptimalMotionResult zefran_kumar(const MotionProblem& problem, const OptimalMotionOptions& options) {
+  validate_constraints(problem.poses);
+  check_options(options);
+  const Prepared p = prepare(problem);
+  const BodyData body = body_data(options.body);
+  const Discretisation coarse(options.degree, options.spans_per_interval, p.t);
+
+  std::vector<InitialMotion> starts = options.initial_motions;
+  try {
+    auto screw = std::make_shared<PiecewiseMotion<SlerpMotion<double>>>(screw_bezier(problem));
+    starts.push_back({"screw_bezier", [screw](double t) { return screw->evaluate(t); }});
+  } catch (const std::exception&) {  // |Ω| beyond the cubic's reach: the Lie–Hermite starts remain
+  }
+
+  // The segments between the poses with a given twist: the energy is a sum over them and no
+  // unknown is shared between two of them, so each is searched on its own (file comment).
+  const std::size_t n = p.poses.size();
+  std::vector<Pose<double>> controls, anchors;
+  FreeParts free;
+  free.twist.resize(n);
+  free.left.assign(n, {0, 0});
+  free.right.assign(n, {0, 0});
+  OptimalSolveSummary total;
+  total.converged = true;
+  std::vector<TurnClass> classes;
+  std::string start;
+  int solves = 0;
+  double excluded = 0, bound = 0;
+  bool complete = true;
+  for (std::size_t k0 = 0; k0 + 1 < n;) {
+    std::size_t k1 = k0 + 1;
+    while (k1 + 1 < n && !p.given[k1]) ++k1;
+    MotionProblem sub;
+    sub.reference_point = problem.reference_point;
+    sub.poses.assign(problem.poses.begin() + static_cast<std::ptrdiff_t>(k0),
+                     problem.poses.begin() + static_cast<std::ptrdiff_t>(k1 + 1));
+    const SegmentResult r = search_chain(sub, starts, body, options);
+    // The segment's lift joined to the last one's (a whole segment negated is the same motion).
+    const double sign = anchors.empty() || rotor_dot(anchors.back(), r.start.anchors.front()) >= 0 ? 1.0 : -1.0;
+    for (std::size_t j = anchors.empty() ? 0 : 1; j < r.start.anchors.size(); ++j)
+      anchors.push_back(r.start.anchors[j] * sign);
+    for (std::size_t j = controls.empty() ? 0 : 1; j < r.out.control_poses.size(); ++j)
+      controls.push_back(r.out.control_poses[j] * sign);
+    for (std::size_t j = 0; j <= k1 - k0; ++j) {
+      if (!p.given[k0 + j]) free.twist[k0 + j] = r.out.free.twist[j];
+      if (j > 0) free.left[k0 + j] = r.out.free.left[j];
+      if (j < k1 - k0) free.right[k0 + j] = r.out.free.right[j];
+    }
+    classes.insert(classes.end(), r.start.classes.begin(), r.start.classes.end());
+    if (start.empty() || start == r.start.name) {
+      start = r.start.name;
+    } else if (start.find(r.start.name) == std::string::npos) {
+      start += "+" + r.start.name;
+    }
+    const OptimalSolveSummary& s = r.out.summary;
+    total.parameters += s.parameters;
+    total.residuals += s.residuals;
+    total.iterations += s.iterations;
+    total.initial_energy += s.initial_energy;
+    total.final_energy += s.final_energy;
+    total.converged = total.converged && s.converged;
+    total.seconds += s.seconds;
+    if (!total.brief_report.empty()) total.brief_report += " | ";
+    total.brief_report += s.brief_report;
+    solves += r.solves;
+    excluded += r.excluded;
+    bound += r.bound;
+    complete = complete && r.complete;
+    k0 = k1;
+  }
+  total.spans_per_interval = options.spans_per_interval;
+  const SolveOutput first{controls, free, total};
+  const std::vector<PoseConstraint> poses = with_anchors(p, anchors);
   OptimalMotionResult out(BSplineMotion<double>(first.control_poses, coarse.knots, options.degree));
   out.energy = first.summary.final_energy;
   out.solve = first.summary;
-  out.classes = best_start->start.classes;
-  out.start = best_start->start.name;
+  out.classes = classes;
+  out.start = start;
   out.class_solves = solves;
   out.search_complete = complete;
-  out.classes_excluded = complete ? std::ldexp(1.0, p.intervals()) - popped : 0;
-  out.class_bound = best_bound;
+  out.classes_excluded = excluded;
+  out.class_bound = bound;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out.energy_half_step = nan;
   out.discretisation_error = nan;

@@ -784,6 +784,7 @@ py::dict row_dict(const experiments::MethodRow& r) {
   d["ok"] = r.ok;
   d["reason"] = r.reason;
   for (const auto& [column, value] : experiments::row_numbers(r)) d[py::str(std::string(column))] = optional_object(value);
+  d["homotopy_classes"] = r.ok && r.homotopy_classes ? py::object(py::str(*r.homotopy_classes)) : py::none();
   d["meets_constraints"] = r.ok && r.meets_constraints;
   return d;
 }

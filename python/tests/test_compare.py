@@ -25,7 +25,7 @@ ROW_FIELDS = {
     "residual_velocity", "residual_angular_velocity", "energy_acc", "energy_ratio",
     "energy_swept", "max_speed", "max_angular_speed", "path_length", "world_frame_defect",
     "body_frame_defect", "construct_us", "eval_ns", "path_deviation", "energy_error",
-    "meets_constraints",
+    "homotopy_classes", "meets_constraints",
 }
 
 

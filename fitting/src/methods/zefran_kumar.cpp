@@ -1,5 +1,6 @@
 #include "g4motion/fitting/methods/zefran_kumar.hpp"
 
+#include <exception>
 #include <utility>
 
 namespace g4motion::fitting::methods {
@@ -7,6 +8,17 @@ namespace g4motion::fitting::methods {
 OptimalMotionResult zefran_kumar_result(const CompareProblem& p) {
   OptimalMotionOptions opt;
   opt.body = p.body;
+  // Every other registered method's motion on the problem is a start of the search (whatever
+  // methods a comparison asks for, so that the optimum depends on the problem alone); a method
+  // that cannot build the problem gives none.
+  for (const Method& m : method_registry()) {
+    if (m.has(MethodRole::reference_optimum)) continue;
+    try {
+      const AnyMotion motion = m.construct(p).motion;
+      opt.initial_motions.push_back({m.name, [motion](double t) { return motion.evaluate(t); }});
+    } catch (const std::exception&) {
+    }
+  }
   return zefran_kumar(p.problem, opt);
 }
 
@@ -21,7 +33,8 @@ Method zefran_kumar_method() {
       .construct =
           [](const CompareProblem& p) {
             OptimalMotionResult z = zefran_kumar_result(p);
-            return MethodOutput{std::move(z.motion), z.discretisation_error};
+            return MethodOutput{std::move(z.motion), z.discretisation_error,
+                                turn_classes_text(z.classes)};
           },
       .roles = {MethodRole::reference_optimum, MethodRole::expensive, MethodRole::paper_comparison},
       // Rebuilt in another world or body frame it agrees with the changed motion only to the

@@ -6,6 +6,8 @@
 //   energy_acc, energy_swept   ∫⟨∇_V V, ∇_V V⟩ dt and ∫∫|ẍ|² dm dt of the body (metrics.hpp);
 //   energy_ratio        energy_acc over the reference optimum's on the same problem (unset when
 //                       the optimum was not run or failed); energy_error its discretisation error;
+//                       homotopy_classes its class per interval ("short;long;…": which way round
+//                       each interval turns, fitting/optimal_motion.hpp);
 //   max_speed, max_angular_speed, path_length   of the reference point (path_samples polyline);
 //   path_deviation      the greatest distance of the reference point from the path reference's at
 //                       the same t (path_metrics.hpp; unset when that method fails);
@@ -17,6 +19,11 @@
 //   meets_constraints   each residual within kConstraintTolerance of the problem's scale:
 //                       position ≤ tol·(1 + max|p_k|), rotation ≤ tol, velocity ≤ tol·(1 + max|v_k|),
 //                       angular velocity ≤ tol·(1 + max|Ω_k|).
+// THE OPTIMUM'S INVARIANT: on every problem the reference optimum's energy_acc is at most that of
+// every other row that meets the constraints, plus its energy_error and kOptimumEnergyTolerance of
+// its energy (the metrics' quadrature); a violation fails the optimum's row with the reason (no
+// energy ratio is then printed for the problem), so no ratio below 1 beyond that error is ever
+// printed.
 // A method that throws gives a row with status "failed" and its message, never an abort. The
 // problems come from specs (compare_spec.hpp) or the seeded suite (compare_suite.hpp); the output
 // directory is compare_output.hpp's.
@@ -56,6 +63,9 @@ Pose<double> body_frame_change();
 
 /// The relative tolerance of meets_constraints (file comment).
 inline constexpr double kConstraintTolerance = 1e-8;
+/// The relative allowance of the optimum's invariant for the metrics' quadrature (file comment;
+/// CompareOptions' default rule integrates the energies to ~1e-9 relative).
+inline constexpr double kOptimumEnergyTolerance = 1e-8;
 
 /// How finely the metrics sample. The defaults let a 1000-problem suite of the default methods
 /// run in seconds: 8 Gauss–Legendre panels of 8 nodes per smooth piece (on the paper's examples

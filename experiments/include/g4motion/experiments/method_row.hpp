@@ -26,13 +26,16 @@ struct MethodRow {
   double world_frame_defect = 0, body_frame_defect = 0;
   double construct_us = 0, eval_ns = 0;
   std::optional<double> path_deviation, energy_error;
+  /// Of the reference optimum: the homotopy class of each interval, "short;long;…" (which way
+  /// round each interval turns, fitting/optimal_motion.hpp); a column of results.csv.
+  std::optional<std::string> homotopy_classes;
   bool meets_constraints = false;
 };
 
 /// The numeric columns of results.csv, in order (between "method" and "meets_constraints").
 const std::vector<std::string>& numeric_columns();
-/// The columns of results.csv: problem, method, the numeric columns, meets_constraints, status,
-/// reason.
+/// The columns of results.csv: problem, method, the numeric columns, homotopy_classes,
+/// meets_constraints, status, reason.
 const std::vector<std::string>& results_columns();
 /// The columns that measure time (they differ between runs).
 bool is_timing_column(std::string_view column);

@@ -62,6 +62,8 @@ std::string_view to_string(MethodProperty property);
 struct MethodOutput {
   AnyMotion motion;
   std::optional<double> energy_error;  ///< of an optimum: its discretisation error
+  /// Of an optimum: the homotopy class of each interval, "short;long;…" (optimal_motion.hpp).
+  std::optional<std::string> homotopy_classes;
 };
 
 struct Method {

@@ -132,8 +132,11 @@ struct OptimalMotionOptions {
   bool unit_control_poses = false;
   /// Further starts of the global search (file comment), e.g. the other methods' motions.
   std::vector<InitialMotion> initial_motions;
-  /// At most this many class patterns are solved (file comment).
+  /// At most this many class patterns are solved per segment (file comment).
   int max_class_solves = 64;
+  /// Segments of at most this many intervals are searched over every pattern; longer ones by the
+  /// interval-wise rule (file comment).
+  int exhaustive_intervals = 1;
 };
 
 /// What one Ceres solve did.
@@ -166,7 +169,7 @@ struct OptimalMotionResult {
   OptimalSolveSummary solve;
   std::optional<OptimalSolveSummary> solve_half_step;
   /// The global search (file comment): the class of each interval of `motion`, the start it was
-  /// solved from ("lie_hermite", "screw_bezier" or an initial motion's name), the patterns solved
+  /// solved from ("hermite", "screw_bezier" or an initial motion's name), the patterns solved
   /// and those the bound excluded, and whether every pattern was either solved or excluded.
   std::vector<TurnClass> classes;
   std::string start;

@@ -8,7 +8,8 @@
 
 namespace g4motion::fitting::methods {
 
-/// fitting::zefran_kumar of the problem with its body (default options otherwise). Throws.
+/// fitting::zefran_kumar of the problem with its body and every other registered method's motion
+/// as a start of the search (default options otherwise). Throws.
 OptimalMotionResult zefran_kumar_result(const CompareProblem& problem);
 
 /// The registry entry (methods.hpp).
