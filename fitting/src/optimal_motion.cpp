@@ -2,6 +2,10 @@
 // (see optimal_motion.hpp).
 #include "g4motion/fitting/optimal_motion.hpp"
 
+#include <ceres/ceres.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -20,10 +24,6 @@
 #include <tuple>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <ceres/ceres.h>
 
 #include "g4motion/fitting/ceres_fit.hpp"
 #include "g4motion/fitting/end_construction.hpp"
@@ -85,15 +85,17 @@ Coeffs coefficients_of(const Recipe& r, const std::vector<std::vector<double>>& 
 /// every interval and d copies of every interior t_k.
 struct Discretisation {
   int degree;
-  int spans;  // per interval
+  int spans;              // per interval
   std::vector<double> t;  // the constrained parameters
   std::vector<double> knots;
 
-  Discretisation(int d, int k, std::vector<double> params) : degree(d), spans(k), t(std::move(params)) {
+  Discretisation(int d, int k, std::vector<double> params)
+      : degree(d), spans(k), t(std::move(params)) {
     const std::size_t n = t.size() - 1;
     for (int i = 0; i <= d; ++i) knots.push_back(t.front());
     for (std::size_t j = 0; j < n; ++j) {
-      for (int i = 1; i < k; ++i) knots.push_back(t[j] + (t[j + 1] - t[j]) * (static_cast<double>(i) / k));
+      for (int i = 1; i < k; ++i)
+        knots.push_back(t[j] + (t[j + 1] - t[j]) * (static_cast<double>(i) / k));
       if (j + 1 < n)
         for (int i = 0; i < d; ++i) knots.push_back(t[j + 1]);
     }
@@ -155,7 +157,8 @@ class SpanCost final : public ceres::CostFunction {
         } else {
           const auto cols = pt.term->map.cols();
           for (int c = 0; c < 8; ++c)
-            for (Eigen::Index k = 0; k < cols; ++k) qi[static_cast<std::size_t>(c)] += pt.term->map(c, k) * xb[k];
+            for (Eigen::Index k = 0; k < cols; ++k)
+              qi[static_cast<std::size_t>(c)] += pt.term->map(c, k) * xb[k];
         }
       }
     }
@@ -172,7 +175,9 @@ class SpanCost final : public ceres::CostFunction {
       for (int i = 0; i < np; ++i)
         for (int k = 0; k < 3; ++k) {
           const double bv = node.basis[static_cast<std::size_t>(k * np + i)];
-          for (int c = 0; c < 8; ++c) s[static_cast<std::size_t>(8 * k + c)] += bv * q[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
+          for (int c = 0; c < 8; ++c)
+            s[static_cast<std::size_t>(8 * k + c)] +=
+                bv * q[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
         }
       double* r = residuals + 6 * n;
       if (!jacobians) {
@@ -189,14 +194,16 @@ class SpanCost final : public ceres::CostFunction {
       for (int i = 0; i < np; ++i) {
         const SpanPose& p = poses_[static_cast<std::size_t>(i)];
         if (p.terms.empty()) continue;
-        const Eigen::Matrix<double, 6, 8> jq = node.basis[static_cast<std::size_t>(i)] * g.middleCols<8>(0) +
-                                               node.basis[static_cast<std::size_t>(np + i)] * g.middleCols<8>(8) +
-                                               node.basis[static_cast<std::size_t>(2 * np + i)] * g.middleCols<8>(16);
+        const Eigen::Matrix<double, 6, 8> jq =
+            node.basis[static_cast<std::size_t>(i)] * g.middleCols<8>(0) +
+            node.basis[static_cast<std::size_t>(np + i)] * g.middleCols<8>(8) +
+            node.basis[static_cast<std::size_t>(2 * np + i)] * g.middleCols<8>(16);
         for (const PoseTerm& pt : p.terms) {
           double* jb = jacobians[pt.parameter];
           if (!jb) continue;
           const int size = parameter_block_sizes()[static_cast<std::size_t>(pt.parameter)];
-          Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> jm(jb, rows, size);
+          Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> jm(
+              jb, rows, size);
           if (pt.term->identity)
             jm.block(static_cast<Eigen::Index>(6 * n), 0, 6, 8) += jq;
           else
@@ -219,8 +226,8 @@ class SpanCost final : public ceres::CostFunction {
       d.first[c] = seed(s[static_cast<std::size_t>(8 + c)], 8 + c);
       d.second[c] = seed(s[static_cast<std::size_t>(16 + c)], 16 + c);
     }
-    return covariant_acceleration_residual(d, body_->sqrt_mass, body_->factor_t, body_->inertia, body_->inverse,
-                                           body_->centre);
+    return covariant_acceleration_residual(d, body_->sqrt_mass, body_->factor_t, body_->inertia,
+                                           body_->inverse, body_->centre);
   }
 
   const BodyData* body_;
@@ -232,8 +239,8 @@ class SpanCost final : public ceres::CostFunction {
 /// The unknowns' values besides the unit control poses: per pose k, W_k (if free) and (a, b) on
 /// each side.
 struct FreeParts {
-  std::vector<std::array<double, 6>> twist;          // per pose: W_k bivector coefficients
-  std::vector<std::array<double, 2>> left, right;    // per pose: (a, b) of Q_{base−1}, Q_{base+1}
+  std::vector<std::array<double, 6>> twist;        // per pose: W_k bivector coefficients
+  std::vector<std::array<double, 2>> left, right;  // per pose: (a, b) of Q_{base−1}, Q_{base+1}
 };
 
 struct SolveOutput {
@@ -254,7 +261,8 @@ Pose<double> basis_pose(int index) {
 SolveOutput solve(const Discretisation& disc, const std::vector<PoseConstraint>& poses,
                   const std::vector<bool>& given, const std::vector<Pose<double>>& given_twist,
                   const std::vector<Pose<double>>& start, const FreeParts& initial,
-                  const BodyData& body, const OptimalMotionOptions& options, bool evaluate_only = false) {
+                  const BodyData& body, const OptimalMotionOptions& options,
+                  bool evaluate_only = false) {
   const auto clock_start = std::chrono::steady_clock::now();
   const int d = disc.degree;
   const int m = disc.control_poses();
@@ -272,9 +280,11 @@ SolveOutput solve(const Discretisation& disc, const std::vector<PoseConstraint>&
   std::vector<int> twist_block(poses.size(), -1);
   for (std::size_t k = 0; k < poses.size(); ++k)
     if (!given[k])
-      twist_block[k] = new_block(std::vector<double>(initial.twist[k].begin(), initial.twist[k].end()), false);
+      twist_block[k] =
+          new_block(std::vector<double>(initial.twist[k].begin(), initial.twist[k].end()), false);
   // Q = P (1 + σ c (W + a + bω)) next to pose k (σ = ±1 for the right / left side).
-  const auto neighbour = [&](std::size_t k, double sigma, double c, const std::array<double, 2>& ab) {
+  const auto neighbour = [&](std::size_t k, double sigma, double c,
+                             const std::array<double, 2>& ab) {
     const Pose<double>& p = poses[k].pose;
     Recipe r;
     Pose<double> fixed = p;
@@ -290,7 +300,8 @@ SolveOutput solve(const Discretisation& disc, const std::vector<PoseConstraint>&
     }
     Term a{new_block({ab[0], ab[1]}, false), false, Eigen::Matrix<double, 8, Eigen::Dynamic>(8, 2)};
     weight_blocks.emplace_back(a.block, c);
-    const Pose<double> c0 = p * (sigma * c), c1 = p * basis_pose(Pose<double>::kOmega) * (sigma * c);
+    const Pose<double> c0 = p * (sigma * c),
+                       c1 = p * basis_pose(Pose<double>::kOmega) * (sigma * c);
     for (int row = 0; row < 8; ++row) {
       a.map(row, 0) = c0[row];
       a.map(row, 1) = c1[row];
@@ -304,11 +315,13 @@ SolveOutput solve(const Discretisation& disc, const std::vector<PoseConstraint>&
     const int b = disc.base(k);
     recipes[static_cast<std::size_t>(b)].fixed = poses[uk].pose.coefficients();
     if (k > 0) {
-      recipes[static_cast<std::size_t>(b - 1)] = neighbour(uk, -1.0, disc.step(k - 1), initial.left[uk]);
+      recipes[static_cast<std::size_t>(b - 1)] =
+          neighbour(uk, -1.0, disc.step(k - 1), initial.left[uk]);
       left_block[uk] = recipes[static_cast<std::size_t>(b - 1)].terms.back().block;
     }
     if (k < n) {
-      recipes[static_cast<std::size_t>(b + 1)] = neighbour(uk, 1.0, disc.step(k), initial.right[uk]);
+      recipes[static_cast<std::size_t>(b + 1)] =
+          neighbour(uk, 1.0, disc.step(k), initial.right[uk]);
       right_block[uk] = recipes[static_cast<std::size_t>(b + 1)].terms.back().block;
     }
   }
@@ -321,8 +334,8 @@ SolveOutput solve(const Discretisation& disc, const std::vector<PoseConstraint>&
     }
 
   // The residual blocks, one per span.
-  const motion_detail::GaussLegendreRule rule =
-      motion_detail::gauss_legendre(options.quadrature_nodes > 0 ? options.quadrature_nodes : d + 1);
+  const motion_detail::GaussLegendreRule rule = motion_detail::gauss_legendre(
+      options.quadrature_nodes > 0 ? options.quadrature_nodes : d + 1);
   ceres::Problem::Options problem_options;
   problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
@@ -365,14 +378,16 @@ SolveOutput solve(const Discretisation& disc, const std::vector<PoseConstraint>&
       pointers.push_back(blocks[static_cast<std::size_t>(b)].data());
     }
     residual_count += 6 * rule.n;
-    problem.AddResidualBlock(new SpanCost(&body, d, std::move(nodes), std::move(span_poses), sizes), nullptr,
-                             pointers);
+    problem.AddResidualBlock(new SpanCost(&body, d, std::move(nodes), std::move(span_poses), sizes),
+                             nullptr, pointers);
   }
   int tangent = 0;
   for (const auto& [block, c] : weight_blocks)
     for (int i = 0; i < 2; ++i) {
-      problem.SetParameterLowerBound(blocks[static_cast<std::size_t>(block)].data(), i, -kMaxWeightChange / c);
-      problem.SetParameterUpperBound(blocks[static_cast<std::size_t>(block)].data(), i, kMaxWeightChange / c);
+      problem.SetParameterLowerBound(blocks[static_cast<std::size_t>(block)].data(), i,
+                                     -kMaxWeightChange / c);
+      problem.SetParameterUpperBound(blocks[static_cast<std::size_t>(block)].data(), i,
+                                     kMaxWeightChange / c);
     }
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     if (interior_block[b]) {
@@ -415,11 +430,14 @@ SolveOutput solve(const Discretisation& disc, const std::vector<PoseConstraint>&
   for (std::size_t k = 0; k < poses.size(); ++k) {
     if (twist_block[k] >= 0)
       for (int i = 0; i < 6; ++i)
-        out.free.twist[k][static_cast<std::size_t>(i)] = blocks[static_cast<std::size_t>(twist_block[k])][static_cast<std::size_t>(i)];
+        out.free.twist[k][static_cast<std::size_t>(i)] =
+            blocks[static_cast<std::size_t>(twist_block[k])][static_cast<std::size_t>(i)];
     if (left_block[k] >= 0)
-      out.free.left[k] = {blocks[static_cast<std::size_t>(left_block[k])][0], blocks[static_cast<std::size_t>(left_block[k])][1]};
+      out.free.left[k] = {blocks[static_cast<std::size_t>(left_block[k])][0],
+                          blocks[static_cast<std::size_t>(left_block[k])][1]};
     if (right_block[k] >= 0)
-      out.free.right[k] = {blocks[static_cast<std::size_t>(right_block[k])][0], blocks[static_cast<std::size_t>(right_block[k])][1]};
+      out.free.right[k] = {blocks[static_cast<std::size_t>(right_block[k])][0],
+                           blocks[static_cast<std::size_t>(right_block[k])][1]};
   }
   OptimalSolveSummary& s = out.summary;
   s.spans_per_interval = disc.spans;
@@ -432,18 +450,23 @@ SolveOutput solve(const Discretisation& disc, const std::vector<PoseConstraint>&
   s.brief_report = summary.BriefReport();
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   if (!std::isfinite(s.final_energy) || summary.termination_type == ceres::FAILURE)
-    throw ConstraintError(Kind::singular, "zefran_kumar: the solve broke down (" + s.brief_report + ")");
+    throw ConstraintError(Kind::singular,
+                          "zefran_kumar: the solve broke down (" + s.brief_report + ")");
   return out;
 }
 
 void check_options(const OptimalMotionOptions& o) {
-  const auto bad = [](const std::string& what) { throw ConstraintError(Kind::invalid, "zefran_kumar: " + what); };
+  const auto bad = [](const std::string& what) {
+    throw ConstraintError(Kind::invalid, "zefran_kumar: " + what);
+  };
   if (o.degree < 3 || o.degree > kMaxOptimalDegree)
-    bad("the degree must be in [3, " + std::to_string(kMaxOptimalDegree) + "], got " + std::to_string(o.degree));
+    bad("the degree must be in [3, " + std::to_string(kMaxOptimalDegree) + "], got " +
+        std::to_string(o.degree));
   if (o.spans_per_interval < 1 || o.spans_per_interval > 4096)
     bad("spans_per_interval must be in [1, 4096], got " + std::to_string(o.spans_per_interval));
   if (o.quadrature_nodes < 0 || o.quadrature_nodes > kMaxQuadratureNodes)
-    bad("quadrature_nodes must be 0 (degree + 1) or in [1, " + std::to_string(kMaxQuadratureNodes) + "]");
+    bad("quadrature_nodes must be 0 (degree + 1) or in [1, " + std::to_string(kMaxQuadratureNodes) +
+        "]");
   if (o.max_iterations < 1) bad("max_iterations must be at least 1");
   if (o.max_class_solves < 1) bad("max_class_solves must be at least 1");
   if (o.exhaustive_intervals < 1) bad("exhaustive_intervals must be at least 1");
@@ -458,8 +481,10 @@ void check_options(const OptimalMotionOptions& o) {
 /// The rotor parts' dot product (scalar, e12, e13, e23): cos of half the relative rotation angle
 /// for unit poses, its sign says whether −b is the nearer lift of b's rotation.
 double rotor_dot(const Pose<double>& a, const Pose<double>& b) {
-  return a[Pose<double>::kScalar] * b[Pose<double>::kScalar] + a[Pose<double>::kE12] * b[Pose<double>::kE12] +
-         a[Pose<double>::kE13] * b[Pose<double>::kE13] + a[Pose<double>::kE23] * b[Pose<double>::kE23];
+  return a[Pose<double>::kScalar] * b[Pose<double>::kScalar] +
+         a[Pose<double>::kE12] * b[Pose<double>::kE12] +
+         a[Pose<double>::kE13] * b[Pose<double>::kE13] +
+         a[Pose<double>::kE23] * b[Pose<double>::kE23];
 }
 
 Pose<double> bivector_part(Pose<double> w) {
@@ -487,8 +512,10 @@ Prepared prepare(const MotionProblem& problem) {
     c.pose = c.pose.normalized();
     p.t.push_back(c.t);
     p.given.push_back(c.twist.has_value());
-    p.given_twist.push_back(c.twist ? world_twist_of(c, problem.reference_point) : Pose<double>::zero());
-    p.short_lift.push_back(k == 0 || rotor_dot(p.short_lift.back(), c.pose) >= 0 ? c.pose : -c.pose);
+    p.given_twist.push_back(c.twist ? world_twist_of(c, problem.reference_point)
+                                    : Pose<double>::zero());
+    p.short_lift.push_back(k == 0 || rotor_dot(p.short_lift.back(), c.pose) >= 0 ? c.pose
+                                                                                 : -c.pose);
   }
   return p;
 }
@@ -533,7 +560,8 @@ bool finite_pose(const Pose<double>& s) {
 /// at most) from P_0 = S_0, and reads off its anchors, classes and free twists. Returns nullopt
 /// when the start is not a usable motion through the poses (non-finite, zero norm, missing a pose
 /// rotation by more than 60°, or turning too fast for the grid).
-std::optional<Start> track(const Prepared& p, std::string name, std::function<Pose<double>(double)> f) {
+std::optional<Start> track(const Prepared& p, std::string name,
+                           std::function<Pose<double>(double)> f) {
   Start st;
   st.name = std::move(name);
   st.pose = std::move(f);
@@ -578,8 +606,11 @@ std::optional<Start> track(const Prepared& p, std::string name, std::function<Po
       st.grid.push_back(rotor_dot(*v0, sk) >= 0 ? *v0 : -*v0);
     } else {
       for (int i = 1; i <= kSamples && ok; ++i) {
-        const double a = p.t[k - 1] + (p.t[k] - p.t[k - 1]) * (static_cast<double>(i - 1) / kSamples);
-        const double b = i == kSamples ? p.t[k] : p.t[k - 1] + (p.t[k] - p.t[k - 1]) * (static_cast<double>(i) / kSamples);
+        const double a =
+            p.t[k - 1] + (p.t[k] - p.t[k - 1]) * (static_cast<double>(i - 1) / kSamples);
+        const double b = i == kSamples ? p.t[k]
+                                       : p.t[k - 1] + (p.t[k] - p.t[k - 1]) *
+                                                          (static_cast<double>(i) / kSamples);
         refine(a, b, 0);
       }
     }
@@ -613,7 +644,8 @@ std::optional<Start> track(const Prepared& p, std::string name, std::function<Po
 /// signs) with slopes the rotation parts of W_k, W_{k+1}, and the reference point on the cubic
 /// Hermite of its positions and velocities. Throws std::domain_error where the pattern turns
 /// through 2π (no unique logarithm).
-std::function<Pose<double>(double)> hermite_start(const Prepared& p, const std::vector<TurnClass>& classes,
+std::function<Pose<double>(double)> hermite_start(const Prepared& p,
+                                                  const std::vector<TurnClass>& classes,
                                                   const Vector3<double>& ref) {
   const std::size_t n = p.poses.size();
   std::vector<Pose<double>> anchors{p.poses[0].pose};
@@ -629,10 +661,11 @@ std::function<Pose<double>(double)> hermite_start(const Prepared& p, const std::
     rotor.push_back(Pose<double>::from_quats(a.real_quat(), zero));
     x.push_back(a.transform_point(ref));
   }
-  for (std::size_t k = 0; k + 1 < n; ++k) chord.push_back(bivector_part(log(rotor[k].reverse() * rotor[k + 1])));
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    chord.push_back(bivector_part(log(rotor[k].reverse() * rotor[k + 1])));
   const auto rotation_part = [&](Pose<double> w) {
-    for (const int i : {Pose<double>::kScalar, Pose<double>::kE01, Pose<double>::kE02, Pose<double>::kE03,
-                        Pose<double>::kOmega})
+    for (const int i : {Pose<double>::kScalar, Pose<double>::kE01, Pose<double>::kE02,
+                        Pose<double>::kE03, Pose<double>::kOmega})
       w[i] = 0;
     return w;
   };
@@ -643,11 +676,14 @@ std::function<Pose<double>(double)> hermite_start(const Prepared& p, const std::
       continue;
     }
     // The Bessel tangent of problem.hpp (the one chord at an end) on the pattern's chords.
-    const double left = k > 0 ? p.t[k] - p.t[k - 1] : 0, right = k + 1 < n ? p.t[k + 1] - p.t[k] : 0;
+    const double left = k > 0 ? p.t[k] - p.t[k - 1] : 0,
+                 right = k + 1 < n ? p.t[k + 1] - p.t[k] : 0;
     const Pose<double> cl = k > 0 ? chord[k - 1] / left : Pose<double>::zero();
     const Pose<double> cr = k + 1 < n ? chord[k] / right : Pose<double>::zero();
-    const Vector3<double> xl = k > 0 ? Vector3<double>((x[k] - x[k - 1]) / left) : Vector3<double>::Zero();
-    const Vector3<double> xr = k + 1 < n ? Vector3<double>((x[k + 1] - x[k]) / right) : Vector3<double>::Zero();
+    const Vector3<double> xl =
+        k > 0 ? Vector3<double>((x[k] - x[k - 1]) / left) : Vector3<double>::Zero();
+    const Vector3<double> xr =
+        k + 1 < n ? Vector3<double>((x[k + 1] - x[k]) / right) : Vector3<double>::Zero();
     if (k == 0) {
       slope[k] = cr;
       v[k] = xr;
@@ -664,10 +700,12 @@ std::function<Pose<double>(double)> hermite_start(const Prepared& p, const std::
     std::size_t k = 0;
     while (k + 2 < t.size() && u >= t[k + 1]) ++k;
     const double h = t[k + 1] - t[k], s = (u - t[k]) / h;
-    const double h00 = 1 + s * s * (2 * s - 3), h10 = s * (s * (s - 2) + 1), h01 = s * s * (3 - 2 * s),
-                 h11 = s * s * (s - 1);
-    const Pose<double> q = rotor[k] * exp(slope[k] * (h10 * h) + chord[k] * h01 + slope[k + 1] * (h11 * h));
-    const Vector3<double> position = h00 * x[k] + (h10 * h) * v[k] + h01 * x[k + 1] + (h11 * h) * v[k + 1];
+    const double h00 = 1 + s * s * (2 * s - 3), h10 = s * (s * (s - 2) + 1),
+                 h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+    const Pose<double> q =
+        rotor[k] * exp(slope[k] * (h10 * h) + chord[k] * h01 + slope[k + 1] * (h11 * h));
+    const Vector3<double> position =
+        h00 * x[k] + (h10 * h) * v[k] + h01 * x[k + 1] + (h11 * h) * v[k + 1];
     return q * Pose<double>::translation(position - q.transform_point(ref));
   };
 }
@@ -678,7 +716,7 @@ std::vector<std::array<double, 2>> interval_bounds(const Prepared& p, const Body
   const double lmin = eig.eigenvalues().minCoeff(), lmax = eig.eigenvalues().maxCoeff();
   const double scale = lmin / (lmax * lmax);
   const std::size_t n = p.poses.size();
-  std::vector<double> momentum(n);     // |I ω_k| where given
+  std::vector<double> momentum(n);           // |I ω_k| where given
   std::vector<Vector3<double>> c(n), vc(n);  // the centre and its velocity
   for (std::size_t k = 0; k < n; ++k) {
     const Pose<double>& s = p.poses[k].pose;
@@ -702,7 +740,8 @@ std::vector<std::array<double, 2>> interval_bounds(const Prepared& p, const Body
       centre = 3 * (dc - v * h).squaredNorm() / (h * h * h);
     }
     centre = body.mass * std::max(0.0, centre);
-    const double cos_half = std::min(1.0, std::abs(rotor_dot(p.poses[k].pose, p.poses[k + 1].pose)));
+    const double cos_half =
+        std::min(1.0, std::abs(rotor_dot(p.poses[k].pose, p.poses[k + 1].pose)));
     const double theta = 2 * std::acos(cos_half);
     std::array<double, 2> b{};
     for (int cls = 0; cls < 2; ++cls) {
@@ -753,7 +792,8 @@ class PatternQueue {
       add.members.push_back(next);
       heap_.push(add);
       if (e.last >= 0) {
-        Entry move{e.sum - delta_[static_cast<std::size_t>(e.last)] + delta_[next], e.last + 1, e.members};
+        Entry move{e.sum - delta_[static_cast<std::size_t>(e.last)] + delta_[next], e.last + 1,
+                   e.members};
         move.members.back() = next;
         heap_.push(move);
       }
@@ -783,7 +823,8 @@ std::vector<Pose<double>> sampled_start(const Discretisation& disc, const Start&
 }
 
 /// The poses of the problem with the signs of a lift.
-std::vector<PoseConstraint> with_anchors(const Prepared& p, const std::vector<Pose<double>>& anchors) {
+std::vector<PoseConstraint> with_anchors(const Prepared& p,
+                                         const std::vector<Pose<double>>& anchors) {
   std::vector<PoseConstraint> out = p.poses;
   for (std::size_t k = 0; k < out.size(); ++k) out[k].pose = anchors[k];
   return out;
@@ -800,14 +841,16 @@ std::string turn_classes_text(const std::vector<TurnClass>& classes) {
   return out;
 }
 
-double class_energy_bound(const MotionProblem& problem, const Body& body, const std::vector<TurnClass>& classes) {
+double class_energy_bound(const MotionProblem& problem, const Body& body,
+                          const std::vector<TurnClass>& classes) {
   validate_constraints(problem.poses);
   if (classes.size() + 1 != problem.poses.size())
     throw ConstraintError(Kind::invalid, "class_energy_bound: one class per interval is needed");
   const Prepared p = prepare(problem);
   const auto bounds = interval_bounds(p, body);
   double sum = 0;
-  for (std::size_t k = 0; k < classes.size(); ++k) sum += bounds[k][classes[k] == TurnClass::long_way ? 1 : 0];
+  for (std::size_t k = 0; k < classes.size(); ++k)
+    sum += bounds[k][classes[k] == TurnClass::long_way ? 1 : 0];
   return sum;
 }
 
@@ -836,8 +879,10 @@ struct SegmentResult {
 /// that rushes between the solver's nodes is not taken for a better one.
 double checked_energy(const Discretisation& disc, const SolveOutput& out, const Body& body) {
   const BSplineMotion<double> m(out.control_poses, disc.knots, disc.degree);
-  const double e = covariant_acceleration_energy(m, body, Quadrature{2, std::min(2 * (disc.degree + 1), kMaxQuadratureNodes)});
-  return std::isfinite(e) ? std::max(e, out.summary.final_energy) : std::numeric_limits<double>::infinity();
+  const double e = covariant_acceleration_energy(
+      m, body, Quadrature{2, std::min(2 * (disc.degree + 1), kMaxQuadratureNodes)});
+  return std::isfinite(e) ? std::max(e, out.summary.final_energy)
+                          : std::numeric_limits<double>::infinity();
 }
 
 /// The search of optimal_motion.hpp over the class patterns of `sub` (a segment), or over the one
@@ -859,7 +904,8 @@ SegmentResult search_segment(const MotionProblem& sub, const std::vector<Initial
   };
   std::deque<Candidate> candidates;  // a deque: references stay valid as starts are added
   double best_energy = inf;
-  const auto add = [&](const std::string& name, const std::function<Pose<double>(double)>& f) -> const Candidate* {
+  const auto add = [&](const std::string& name,
+                       const std::function<Pose<double>(double)>& f) -> const Candidate* {
     std::optional<Start> s;
     try {
       s = track(p, name, f);
@@ -869,8 +915,8 @@ SegmentResult search_segment(const MotionProblem& sub, const std::vector<Initial
     double e = inf;
     try {
       e = checked_energy(coarse,
-                         solve(coarse, with_anchors(p, s->anchors), p.given, p.given_twist, sampled_start(coarse, *s),
-                               s->free, body, options, true),
+                         solve(coarse, with_anchors(p, s->anchors), p.given, p.given_twist,
+                               sampled_start(coarse, *s), s->free, body, options, true),
                          options.body);
     } catch (const ConstraintError&) {
     }
@@ -905,14 +951,16 @@ SegmentResult search_segment(const MotionProblem& sub, const std::vector<Initial
     double bound = 0;
     if (only) {
       classes = *only;
-      for (std::size_t k = 0; k < classes.size(); ++k) bound += bounds[k][classes[k] == TurnClass::long_way ? 1 : 0];
+      for (std::size_t k = 0; k < classes.size(); ++k)
+        bound += bounds[k][classes[k] == TurnClass::long_way ? 1 : 0];
     } else {
       std::tie(classes, bound) = queue.pop();
     }
     popped += 1;
     const Candidate* pick = nullptr;
     for (std::size_t i = 0; i < given_candidates; ++i)
-      if (candidates[i].start.classes == classes && (!pick || candidates[i].energy < pick->energy)) pick = &candidates[i];
+      if (candidates[i].start.classes == classes && (!pick || candidates[i].energy < pick->energy))
+        pick = &candidates[i];
     try {
       const Candidate* h = add("hermite", hermite_start(p, classes, sub.reference_point));
       if (h && h->start.classes == classes && (!pick || h->energy < pick->energy)) pick = h;
@@ -920,16 +968,17 @@ SegmentResult search_segment(const MotionProblem& sub, const std::vector<Initial
     }
     if (!pick) continue;
     const Start& s = pick->start;
-    SolveOutput out = solve(coarse, with_anchors(p, s.anchors), p.given, p.given_twist, sampled_start(coarse, s),
-                            s.free, body, screen);
+    SolveOutput out = solve(coarse, with_anchors(p, s.anchors), p.given, p.given_twist,
+                            sampled_start(coarse, s), s.free, body, screen);
     ++r.solves;
     const double e = checked_energy(coarse, out, options.body);
     best_energy = std::min(best_energy, e);
     screened.push_back({std::move(out), pick, e, bound});
   }
   if (screened.empty())
-    throw ConstraintError(Kind::singular, "zefran_kumar: no start motion in any homotopy class (every start turns "
-                                          "through 2π or cannot be evaluated)");
+    throw ConstraintError(Kind::singular,
+                          "zefran_kumar: no start motion in any homotopy class (every start turns "
+                          "through 2π or cannot be evaluated)");
   r.excluded = r.complete && !only ? std::ldexp(1.0, p.intervals()) - popped : 0;
   r.complete = r.complete && !only;
   // The patterns within the margin of the least screened energy, solved to the tolerance asked.
@@ -950,27 +999,33 @@ SegmentResult search_segment(const MotionProblem& sub, const std::vector<Initial
     }
   }
   if (!std::isfinite(best))
-    throw ConstraintError(Kind::singular, "zefran_kumar: the solve broke down (a non-finite energy)");
+    throw ConstraintError(Kind::singular,
+                          "zefran_kumar: the solve broke down (a non-finite energy)");
   return r;
 }
 
-/// A segment of several intervals (file comment of optimal_motion.hpp): the all-short pattern
-/// solved; each interval searched on its own with the twists of that solution at its ends; the
-/// pattern of the intervals' choices solved if it differs; the lesser kept.
+/// A segment of more than options.exhaustive_intervals intervals (file comment of
+/// optimal_motion.hpp): the all-short pattern solved; each interval searched on its own, with the
+/// twists of that solution at its ends and relaxed; the patterns of these choices solved where
+/// they differ; the least kept.
 SegmentResult search_chain(const MotionProblem& sub, const std::vector<InitialMotion>& starts,
                            const BodyData& body, const OptimalMotionOptions& options) {
   const std::size_t m = sub.poses.size() - 1;
-  if (m <= static_cast<std::size_t>(options.exhaustive_intervals)) return search_segment(sub, starts, body, options);
+  if (m <= static_cast<std::size_t>(options.exhaustive_intervals))
+    return search_segment(sub, starts, body, options);
   std::vector<TurnClass> pattern(m, TurnClass::short_way);
   SegmentResult first = search_segment(sub, starts, body, options, &pattern);
-  std::vector<TurnClass> chosen = first.start.classes;
+  // Each interval's choice, twice: with the first solution's twists at its ends as if given, and
+  // relaxed (its ends' twists as the problem gives them: an interior end free).
+  std::vector<TurnClass> fixed = first.start.classes, relaxed = first.start.classes;
   int solves = first.solves;
   double excluded = 0;
   for (std::size_t k = 0; k < m; ++k) {
-    MotionProblem one;
-    one.reference_point = sub.reference_point;
+    MotionProblem one, loose;
+    one.reference_point = loose.reference_point = sub.reference_point;
     for (std::size_t j = k; j <= k + 1; ++j) {
       PoseConstraint c = sub.poses[j];
+      loose.poses.push_back(c);
       if (!c.twist) {
         Pose<double> w = Pose<double>::zero();
         for (int i = 0; i < 6; ++i) w[i + 1] = first.out.free.twist[j][static_cast<std::size_t>(i)];
@@ -981,15 +1036,20 @@ SegmentResult search_chain(const MotionProblem& sub, const std::vector<InitialMo
     const SegmentResult r = search_segment(one, {}, body, options);
     solves += r.solves;
     excluded += r.excluded;
-    // The interval's class relative to the first solution's lift: its own lift starts at this
-    // interval's first pose as given, the first solution's at its anchor.
-    const bool same_start = rotor_dot(r.start.anchors[0], first.start.anchors[k]) >= 0;
-    const bool same_end = rotor_dot(r.start.anchors[1], first.start.anchors[k + 1]) >= 0;
-    if (same_start != same_end) chosen[k] = chosen[k] == TurnClass::short_way ? TurnClass::long_way : TurnClass::short_way;
+    fixed[k] = r.start.classes[0];
+    if (sub.poses[k].twist && sub.poses[k + 1].twist) {
+      relaxed[k] = fixed[k];
+      continue;
+    }
+    const SegmentResult q = search_segment(loose, {}, body, options);
+    solves += q.solves;
+    excluded += q.excluded;
+    relaxed[k] = q.start.classes[0];
   }
   SegmentResult best = std::move(first);
-  if (chosen != best.start.classes) {
-    SegmentResult other = search_segment(sub, starts, body, options, &chosen);
+  for (const std::vector<TurnClass>* chosen : {&fixed, &relaxed}) {
+    if (*chosen == pattern || (chosen == &relaxed && relaxed == fixed)) continue;
+    SegmentResult other = search_segment(sub, starts, body, options, chosen);
     solves += other.solves;
     if (other.energy < best.energy) best = std::move(other);
   }
@@ -1001,7 +1061,8 @@ SegmentResult search_chain(const MotionProblem& sub, const std::vector<InitialMo
 
 }  // namespace
 
-OptimalMotionResult zefran_kumar(const MotionProblem& problem, const OptimalMotionOptions& options) {
+OptimalMotionResult zefran_kumar(const MotionProblem& problem,
+                                 const OptimalMotionOptions& options) {
   validate_constraints(problem.poses);
   check_options(options);
   const Prepared p = prepare(problem);
@@ -1039,7 +1100,8 @@ OptimalMotionResult zefran_kumar(const MotionProblem& problem, const OptimalMoti
                      problem.poses.begin() + static_cast<std::ptrdiff_t>(k1 + 1));
     const SegmentResult r = search_chain(sub, starts, body, options);
     // The segment's lift joined to the last one's (a whole segment negated is the same motion).
-    const double sign = anchors.empty() || rotor_dot(anchors.back(), r.start.anchors.front()) >= 0 ? 1.0 : -1.0;
+    const double sign =
+        anchors.empty() || rotor_dot(anchors.back(), r.start.anchors.front()) >= 0 ? 1.0 : -1.0;
     for (std::size_t j = anchors.empty() ? 0 : 1; j < r.start.anchors.size(); ++j)
       anchors.push_back(r.start.anchors[j] * sign);
     for (std::size_t j = controls.empty() ? 0 : 1; j < r.out.control_poses.size(); ++j)
@@ -1096,8 +1158,8 @@ OptimalMotionResult zefran_kumar(const MotionProblem& problem, const OptimalMoti
     const std::vector<double>& knots = coarse.knots;
     for (std::size_t j = 0; j + 1 < knots.size(); ++j)
       if (knots[j] < knots[j + 1]) refined = refined.insert_knot(0.5 * (knots[j] + knots[j + 1]));
-    const SolveOutput second =
-        solve(fine, poses, p.given, p.given_twist, refined.control_poses(), first.free, body, options);
+    const SolveOutput second = solve(fine, poses, p.given, p.given_twist, refined.control_poses(),
+                                     first.free, body, options);
     out.energy_half_step = second.summary.final_energy;
     out.discretisation_error = std::abs(out.energy - out.energy_half_step);
     out.solve_half_step = second.summary;
@@ -1112,8 +1174,8 @@ OptimalMotionResult zefran_kumar(const MotionProblem& problem, const OptimalMoti
     }
     targets.push_back(target);
   }
-  const ConstraintResiduals<double> r = constraint_residuals(out.motion, std::span<const PoseTarget>(targets),
-                                                             problem.reference_point);
+  const ConstraintResiduals<double> r = constraint_residuals(
+      out.motion, std::span<const PoseTarget>(targets), problem.reference_point);
   out.residual_position = r.position;
   out.residual_rotation = r.rotation;
   out.residual_velocity = r.velocity;

@@ -192,6 +192,51 @@ TEST_P(CompareExamples, RowsMeetTheirConstraints) {
 INSTANTIATE_TEST_SUITE_P(Paper, CompareExamples,
                          ::testing::Values("example1", "example2", "example3"));
 
+TEST(CompareRows, TheOptimumOfATurnIsOneWhicheverWayItIsWritten) {
+  // A turn of 150° about z against Ω = −3 at both ends, written with 150° and with 510° (the same
+  // rotation, the other rotor sign). The optimum goes the long way round (−210°: energy 0.885 for
+  // the unit cube, against 63.1 the short way) whichever way the pose is written, its row says so
+  // in homotopy_classes (which survives results.csv), and no method that meets the constraints is
+  // below it beyond its error (the invariant), so every such ratio is ≥ 1 − that error.
+  const double pi = 3.14159265358979323846;
+  std::vector<double> energies;
+  for (const double angle : {150 * pi / 180, 510 * pi / 180}) {
+    const Json spec{{"poses",
+                     {{{"t", 0},
+                       {"position", {0, 0, 0}},
+                       {"axis", {0, 0, 1}},
+                       {"angle", 0},
+                       {"velocity", {0, 0, 0}},
+                       {"angular_velocity", {0, 0, -3}}},
+                      {{"t", 1},
+                       {"position", {0, 0, 0}},
+                       {"axis", {0, 0, 1}},
+                       {"angle", angle},
+                       {"velocity", {0, 0, 0}},
+                       {"angular_velocity", {0, 0, -3}}}}}};
+    const ProblemResult r =
+        compare_problem(problem_from_spec(io::parse_spec(spec), "turn"), all_methods());
+    const std::string optimum = holder(MethodRole::reference_optimum);
+    ASSERT_FALSE(optimum.empty());
+    const MethodRow& z = row_of(r, optimum);
+    ASSERT_TRUE(z.ok) << z.reason;
+    ASSERT_TRUE(z.homotopy_classes.has_value());
+    EXPECT_EQ(*z.homotopy_classes, "long");
+    const double tolerance = *z.energy_error / z.energy_acc + kOptimumEnergyTolerance;
+    for (const MethodRow& row : r.rows)
+      if (row.ok && row.meets_constraints) {
+        ASSERT_TRUE(row.energy_ratio.has_value()) << row.method;
+        EXPECT_GE(*row.energy_ratio, 1 - tolerance) << row.method;
+      }
+    const std::vector<MethodRow> back = parse_results_csv(results_csv(r.rows), "results.csv");
+    for (std::size_t i = 0; i < back.size(); ++i)
+      EXPECT_EQ(back[i].homotopy_classes, r.rows[i].homotopy_classes);
+    energies.push_back(z.energy_acc);
+  }
+  EXPECT_NEAR(energies[0], 0.8849592749, 1e-8);
+  EXPECT_NEAR(energies[1], energies[0], 1e-8 * energies[0]);
+}
+
 TEST(CompareRows, AMethodThatCannotIsARowMarkedFailed) {
   // Example 3 with a start angular velocity that the cubic and B-spline methods on its parameters
   // cannot meet (|Omega| = 40 ≥ 2d/(knot interval)): each method that fails is a row marked

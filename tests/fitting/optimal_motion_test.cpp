@@ -3,6 +3,8 @@
 // against metrics.hpp's and against the rate of the angular momentum, and the optimum below the
 // other methods (g4_bezier, screw_bezier, product_bezier) on the paper's examples and on seeded
 // random problems, every constraint met.
+#include "g4motion/fitting/optimal_motion.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,7 +19,6 @@
 
 #include "g4motion/fitting/lie_methods.hpp"
 #include "g4motion/fitting/matrix_methods.hpp"
-#include "g4motion/fitting/optimal_motion.hpp"
 #include "g4motion/motion/metrics.hpp"
 #include "support/problems.hpp"
 #include "support/random.hpp"
@@ -95,10 +96,12 @@ TEST(OptimalMotion, TranslationIsTheCubicHermiteInterpolant) {
       const double h = 1.5, s = t / h;
       const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s,
                    h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
-      const V3 c0 = pose(p0).transform_point(body.centre), c1 = pose(p1).transform_point(body.centre);
+      const V3 c0 = pose(p0).transform_point(body.centre),
+               c1 = pose(p1).transform_point(body.centre);
       const V3 hermite = h00 * c0 + h10 * h * v0 + h01 * c1 + h11 * h * v1;
       const V3 got = a.motion.evaluate(t).transform_point(body.centre);
-      EXPECT_LE((got - hermite).norm(), 1e-7 * (1 + (p1 - p0).norm())) << "degree " << degree << ", t = " << t;
+      EXPECT_LE((got - hermite).norm(), 1e-7 * (1 + (p1 - p0).norm()))
+          << "degree " << degree << ", t = " << t;
     }
     // Three poses with an interior velocity: the sum of the intervals' Hermite energies.
     MotionProblem three{
@@ -236,9 +239,9 @@ TEST(OptimalMotion, AngularResidualIsTheRateOfAngularMomentum) {
 // ---- the optimum below the other methods -------------------------------------------------------
 
 struct Compared {
-  double optimum;  // metrics' energy of the K solution
-  double error;    // its stated discretisation error
-  double seconds;  // both solves
+  double optimum;         // metrics' energy of the K solution
+  double error;           // its stated discretisation error
+  double seconds;         // both solves
   double quadrature_gap;  // |solver's quadrature − the fine one| / E
   std::vector<std::pair<std::string, double>> others;
 };
@@ -251,8 +254,11 @@ Compared compare(const MotionProblem& problem, const Body& body, double tol) {
   const OptimalMotionResult r = zefran_kumar(problem, o);
   expect_constraints_met(r, tol);
   const double fine = fine_energy(r.motion, body);
-  Compared c{fine, r.discretisation_error, r.solve.seconds + r.solve_half_step->seconds,
-             std::abs(fine - r.energy) / fine, {}};
+  Compared c{fine,
+             r.discretisation_error,
+             r.solve.seconds + r.solve_half_step->seconds,
+             std::abs(fine - r.energy) / fine,
+             {}};
   // The solver's quadrature (d + 1 nodes per span) and the fine one agree far inside the stated
   // error.
   EXPECT_NEAR(c.optimum, r.energy, 1e-8 * r.energy + 0.1 * r.discretisation_error);
@@ -264,8 +270,7 @@ Compared compare(const MotionProblem& problem, const Body& body, double tol) {
     c.others.emplace_back("product_bezier", fine_energy(product_bezier(problem), body));
   } catch (const ConstraintError&) {  // |Ω| ≥ 6π/h: no cubic Lie-group segment
   }
-  for (const auto& [name, e] : c.others)
-    EXPECT_LE(c.optimum, e + c.error + 1e-9 * e) << name;
+  for (const auto& [name, e] : c.others) EXPECT_LE(c.optimum, e + c.error + 1e-9 * e) << name;
   return c;
 }
 
@@ -360,11 +365,12 @@ TEST(OptimalMotion, IsotropicRotationSolvesEulerLagrange) {
     const int poses = 2 + trial % 2;
     for (int k = 0; k < poses; ++k) {
       const bool twist = k == 0 || k + 1 == poses;
-      problem.poses.push_back(twist ? at(t, r, V3::Zero(), test::random_vector(rng, 2.0)) : at(t, r));
+      problem.poses.push_back(twist ? at(t, r, V3::Zero(), test::random_vector(rng, 2.0))
+                                    : at(t, r));
       r = r * Pose<double>::rotation(test::random_axis<double>(rng), 1.0 + 0.5 * trial);
       t += 1.0 + 0.25 * k;
     }
-    double residual[2] = {0, 0};
+    double residual[2] = {0, 0}, opposite = 0;
     for (int which = 0; which < 2; ++which) {
       OptimalMotionOptions o;
       o.spans_per_interval = 2 << which;
@@ -379,7 +385,7 @@ TEST(OptimalMotion, IsotropicRotationSolvesEulerLagrange) {
       };
       for (std::size_t k = 0; k + 1 < problem.poses.size(); ++k) {
         const double a = problem.poses[k].t, b = problem.poses[k + 1].t, h = b - a, e = 1e-3 * h;
-        double scale = 0, worst_here = 0;
+        double scale = 0, worst_here = 0, opposite_here = 0;
         for (int i = 1; i < 16; ++i) {
           const double u = a + h * (static_cast<double>(i) / 16);
           const auto d = z.motion.evaluate_with_derivatives(u);
@@ -388,15 +394,21 @@ TEST(OptimalMotion, IsotropicRotationSolvesEulerLagrange) {
           const V3 w3 = (dw(u + e) - 2 * dw(u) + dw(u - e)) / (e * e);
           scale = std::max(scale, w3.norm() + w.norm() * w2.norm());
           worst_here = std::max(worst_here, (w3 + w.cross(w2)).norm());
+          opposite_here = std::max(opposite_here, (w3 - w.cross(w2)).norm());
         }
         residual[which] = std::max(residual[which], worst_here / scale);
+        if (which == 1) opposite = std::max(opposite, opposite_here / scale);
       }
     }
-    std::printf("  isotropic rotation %d: relative Euler–Lagrange residual %.2e (K = 2), %.2e (K = 4)\n", trial,
-                residual[0], residual[1]);
+    std::printf(
+        "  isotropic rotation %d: relative Euler–Lagrange residual %.2e (K = 2), %.2e (K = 4); "
+        "the mirror ω⃛ − ω × ω̈: %.2e\n",
+        trial, residual[0], residual[1], opposite);
     EXPECT_LE(residual[0], 3e-3) << "trial " << trial;
     EXPECT_LE(residual[1], 1e-3) << "trial " << trial;
     EXPECT_LT(residual[1], residual[0]) << "trial " << trial;
+    // The measure tells the equation from its mirror (ω × ω̈ is not small on these motions).
+    EXPECT_GT(opposite, 50 * residual[1]) << "trial " << trial;
     worst[0] = std::max(worst[0], residual[0]);
     worst[1] = std::max(worst[1], residual[1]);
   }
@@ -430,7 +442,8 @@ Other other_of(const std::string& name, M motion, const MotionProblem& problem, 
   }
   const ConstraintResiduals<double> r =
       constraint_residuals(motion, std::span<const PoseTarget>(targets), problem.reference_point);
-  const bool meets = std::max({r.position, r.rotation, r.velocity, r.angular_velocity}) <= 1e-8 * scale;
+  const bool meets =
+      std::max({r.position, r.rotation, r.velocity, r.angular_velocity}) <= 1e-8 * scale;
   const double e = fine_energy(motion, body);
   auto held = std::make_shared<M>(std::move(motion));
   return {name, [held](double t) { return held->evaluate(t); }, e, meets};
@@ -446,10 +459,14 @@ std::vector<Other> other_methods(const MotionProblem& problem, const Body& body)
     } catch (const std::exception&) {  // a method that cannot build this problem
     }
   };
-  attempt([&] { out.push_back(other_of("g4_bezier", interpolate_bezier(problem.poses, bo), problem, body)); });
+  attempt([&] {
+    out.push_back(other_of("g4_bezier", interpolate_bezier(problem.poses, bo), problem, body));
+  });
   attempt([&] { out.push_back(other_of("screw_bezier", screw_bezier(problem), problem, body)); });
-  attempt([&] { out.push_back(other_of("product_bezier", product_bezier(problem), problem, body)); });
-  attempt([&] { out.push_back(other_of("belta_kumar", belta_kumar(problem, body), problem, body)); });
+  attempt(
+      [&] { out.push_back(other_of("product_bezier", product_bezier(problem), problem, body)); });
+  attempt(
+      [&] { out.push_back(other_of("belta_kumar", belta_kumar(problem, body), problem, body)); });
   return out;
 }
 
@@ -462,8 +479,9 @@ std::vector<InitialMotion> starts_of(const std::vector<Other>& others) {
 /// The minimal example: Ω = −3 about z at both ends, the end pose turned by `degrees`.
 MotionProblem turning_example(double degrees) {
   const V3 z = V3::UnitZ();
-  return MotionProblem{{at(0, Pose<double>::identity(), V3::Zero(), -3 * z),
-                        at(1, Pose<double>::rotation(z, degrees * std::numbers::pi / 180), V3::Zero(), -3 * z)}};
+  return MotionProblem{
+      {at(0, Pose<double>::identity(), V3::Zero(), -3 * z),
+       at(1, Pose<double>::rotation(z, degrees * std::numbers::pi / 180), V3::Zero(), -3 * z)}};
 }
 
 TEST(OptimalMotion, TheTwoWritingsOfATurnHaveOneOptimum) {
@@ -478,7 +496,8 @@ TEST(OptimalMotion, TheTwoWritingsOfATurnHaveOneOptimum) {
   std::vector<double> energies;
   for (const double degrees : {150.0, 510.0}) {
     const MotionProblem problem = turning_example(degrees);
-    EXPECT_NEAR(class_energy_bound(problem, body, {TurnClass::long_way}), exact_long, 1e-12 * exact_long);
+    EXPECT_NEAR(class_energy_bound(problem, body, {TurnClass::long_way}), exact_long,
+                1e-12 * exact_long);
     // The short way turns 150° against Ω: the bound sees only |Ω| (which could sweep 172°), so
     // it is 0 there (the class's optimum is I_z × the Hermite energy of +150°, 63.1).
     EXPECT_EQ(class_energy_bound(problem, body, {TurnClass::short_way}), 0.0);
@@ -490,14 +509,17 @@ TEST(OptimalMotion, TheTwoWritingsOfATurnHaveOneOptimum) {
       const OptimalMotionResult z = zefran_kumar(problem, o);
       expect_constraints_met(z, 1e-10);
       const double e = fine_energy(z.motion, body);
-      std::printf("  %g°%s: E = %.10g ± %.2g (exact %.10g), classes %s, start %s, %d solves, %g excluded\n", degrees,
-                  with_starts ? " (other methods as starts)" : "", e, z.discretisation_error, exact_long,
-                  turn_classes_text(z.classes).c_str(), z.start.c_str(), z.class_solves, z.classes_excluded);
+      std::printf(
+          "  %g°%s: E = %.10g ± %.2g (exact %.10g), classes %s, start %s, %d solves, %g excluded\n",
+          degrees, with_starts ? " (other methods as starts)" : "", e, z.discretisation_error,
+          exact_long, turn_classes_text(z.classes).c_str(), z.start.c_str(), z.class_solves,
+          z.classes_excluded);
       EXPECT_EQ(z.classes, std::vector<TurnClass>{TurnClass::long_way});
       EXPECT_NEAR(e, exact_long, 2 * z.discretisation_error + 1e-8 * exact_long);
       EXPECT_TRUE(z.search_complete);
       for (const Other& other : others) {
-        std::printf("    %s: %.10g%s\n", other.name.c_str(), other.energy, other.meets ? "" : " (misses a constraint)");
+        std::printf("    %s: %.10g%s\n", other.name.c_str(), other.energy,
+                    other.meets ? "" : " (misses a constraint)");
         if (other.meets) {
           EXPECT_LE(e, other.energy + z.discretisation_error + 1e-9 * other.energy) << other.name;
         }
@@ -524,7 +546,9 @@ MotionProblem long_way_problem(std::uint64_t seed) {
   for (int k = 0; k < poses; ++k) {
     params.push_back(t);
     unit.push_back(s);
-    s = s * Pose<double>::rotation(test::random_axis<double>(rng), std::numbers::pi + (u(rng) - 0.5) * 0.8) *
+    s = s *
+        Pose<double>::rotation(test::random_axis<double>(rng),
+                               std::numbers::pi + (u(rng) - 0.5) * 0.8) *
         Pose<double>::translation(test::random_vector(rng, 0.5));
     t += 0.8 + 0.4 * u(rng);
   }
@@ -539,9 +563,11 @@ MotionProblem long_way_problem(std::uint64_t seed) {
       const Pose<double> chord = log(unit[a].reverse() * next) / (params[a + 1] - params[a]);
       const Pose<double> at_pose = k == 0 ? unit[0] : next;
       const Twist w = twist_of(at_pose, chord, problem.reference_point);
-      const double angle = 2 * std::acos(std::min(1.0, std::abs(rotor_dot_for_test(unit[a], next))));
+      const double angle =
+          2 * std::acos(std::min(1.0, std::abs(rotor_dot_for_test(unit[a], next))));
       const double rate = (2 * std::numbers::pi - angle) / angle * (0.7 + 0.6 * u(rng));
-      c.twist = Twist{test::random_vector(rng, 1.0), -rate * w.angular_velocity + test::random_vector(rng, 0.3)};
+      c.twist = Twist{test::random_vector(rng, 1.0),
+                      -rate * w.angular_velocity + test::random_vector(rng, 0.3)};
     }
     problem.poses.push_back(c);
   }
@@ -552,9 +578,9 @@ TEST(OptimalMotion, SignFlipsLeaveTheGlobalOptimumUnchanged) {
   // On seeded problems that tempt the long way, flipping the signs of any subset of the poses
   // changes nothing of the rigid-body problem: zefran_kumar's energy, classes and transforms
   // agree to the discretisation error (the search sees only the rigid-body problem; the other
-  // methods' starts differ, the optimum does not), and the optimum is never above another method that meets the constraints
-  // beyond its discretisation error — with the other methods as starts, and without (the class
-  // search alone).
+  // methods' starts differ, the optimum does not), and the optimum is never above another method
+  // that meets the constraints beyond its discretisation error — with the other methods as starts,
+  // and without (the class search alone).
   const Body body = Body::box(V3(1.0, 0.7, 0.4), 1.3, V3(0.05, -0.1, 0.02));
   int long_chosen = 0, count = 0, solves = 0;
   double excluded = 0;
@@ -589,14 +615,17 @@ TEST(OptimalMotion, SignFlipsLeaveTheGlobalOptimumUnchanged) {
     // error leave the transforms unsettled by ~√τ + √(error/E) (the energy is quadratic near the
     // optimum); measured ≤ 3e-6.
     EXPECT_LE(transform_gap, 10 * (std::sqrt(1e-10) + std::sqrt(err / ea))) << "seed " << seed;
-    std::printf("  seed %llu: E = %.8g ± %.1g (flipped %.8g, without starts %.8g), classes %s, start %s, %d "
-                "solves, %g excluded, transform gap %.1e\n",
-                static_cast<unsigned long long>(seed), ea, a.discretisation_error, eb, ealone,
-                turn_classes_text(a.classes).c_str(), a.start.c_str(), a.class_solves, a.classes_excluded,
-                transform_gap);
+    std::printf(
+        "  seed %llu: E = %.8g ± %.1g (flipped %.8g, without starts %.8g), classes %s, start %s, "
+        "%d "
+        "solves, %g excluded, transform gap %.1e\n",
+        static_cast<unsigned long long>(seed), ea, a.discretisation_error, eb, ealone,
+        turn_classes_text(a.classes).c_str(), a.start.c_str(), a.class_solves, a.classes_excluded,
+        transform_gap);
     for (const Other& other : others) {
       if (!other.meets) continue;
-      EXPECT_LE(ea, other.energy + a.discretisation_error + 1e-9 * other.energy) << other.name << ", seed " << seed;
+      EXPECT_LE(ea, other.energy + a.discretisation_error + 1e-9 * other.energy)
+          << other.name << ", seed " << seed;
       EXPECT_LE(ealone, other.energy + alone.discretisation_error + 1e-9 * other.energy)
           << other.name << " (no starts), seed " << seed;
     }
@@ -607,8 +636,8 @@ TEST(OptimalMotion, SignFlipsLeaveTheGlobalOptimumUnchanged) {
     // The bound of the winner's pattern is below its energy.
     EXPECT_LE(a.class_bound, a.energy * (1 + 1e-9)) << "seed " << seed;
   }
-  std::printf("  %d of %d intervals the long way; %d solves, %g patterns excluded by the bound\n", long_chosen,
-              count, solves, excluded);
+  std::printf("  %d of %d intervals the long way; %d solves, %g patterns excluded by the bound\n",
+              long_chosen, count, solves, excluded);
   EXPECT_GT(long_chosen, 0);
 }
 

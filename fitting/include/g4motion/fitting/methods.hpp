@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "g4motion/fitting/compare_problem.hpp"
@@ -60,6 +61,9 @@ std::string_view to_string(MethodProperty property);
 
 /// A constructed motion and what the construction adds to the row.
 struct MethodOutput {
+  MethodOutput(AnyMotion m, std::optional<double> error = std::nullopt,
+               std::optional<std::string> classes = std::nullopt)
+      : motion(std::move(m)), energy_error(error), homotopy_classes(std::move(classes)) {}
   AnyMotion motion;
   std::optional<double> energy_error;  ///< of an optimum: its discretisation error
   /// Of an optimum: the homotopy class of each interval, "short;long;…" (optimal_motion.hpp).

@@ -15,17 +15,17 @@
 // of length s_k = (t_{k+1} − t_k)/K) are
 //     Q_0 = P_k,  Q_1 = P_k (1 + (s_k/d)(W_k + a + bεω)),  Q_2 … Q_{K+d−3} free,
 //     Q_{K+d−2} = P_{k+1} (1 − (s_k/d)(W_{k+1} + a′ + b′εω)),  Q_{K+d−1} = P_{k+1},
-// with P_k the normalized pose (sign as given) and W_k its world twist (S′ = S W, problem.hpp). At
-// a clamped end S′ = (d/s)(Q_1 − Q_0) = P_k (W_k + a + bεω): the scalar a and the εω part b change
-// only the norm S̄S to first order, not v or Ω (the Theorem 5.1 family of end_construction.hpp), so
-// every pose and every given twist is met EXACTLY (to rounding; no penalty weight), and the motion
-// is C¹ at every t_k because both sides share W_k. Unknowns: the free control poses, one (a, b)
-// per side of every pose (|c·a|, |c·b| ≤ ½ for c = s_k/d, so that no end weight can grow until
-// the motion rushes between two quadrature nodes), and W_k (6 numbers, shared by both sides) where
-// the problem gives no twist. The knots of multiplicity d let the acceleration jump at t_k, as the
-// optimum's does at a pose with a given velocity (a point "impulse" of the Euler–Lagrange
-// equation); where only the pose is given the optimum is C² there, which the refined spaces
-// approach.
+// with P_k the normalized pose (its sign that of the class pattern's lift, below) and W_k its
+// world twist (S′ = S W, problem.hpp). At a clamped end S′ = (d/s)(Q_1 − Q_0) = P_k (W_k + a +
+// bεω): the scalar a and the εω part b change only the norm S̄S to first order, not v or Ω (the
+// Theorem 5.1 family of end_construction.hpp), so every pose and every given twist is met EXACTLY
+// (to rounding; no penalty weight), and the motion is C¹ at every t_k because both sides share W_k.
+// Unknowns: the free control poses, one (a, b) per side of every pose (|c·a|, |c·b| ≤ ½ for c =
+// s_k/d, so that no end weight can grow until the motion rushes between two quadrature nodes), and
+// W_k (6 numbers, shared by both sides) where the problem gives no twist. The knots of multiplicity
+// d let the acceleration jump at t_k, as the optimum's does at a pose with a given velocity (a
+// point "impulse" of the Euler–Lagrange equation); where only the pose is given the optimum is C²
+// there, which the refined spaces approach.
 //
 // The free control poses are all 8 coefficients (a rational-like spline: the norm of each control
 // pose acts as a weight), not unit poses on PoseManifold: the control polygon of a curve of unit
@@ -60,16 +60,25 @@
 // 2π − θ, or θ + 2π: 150° and 510° are the two classes of the same pair of rotations). The spline
 // above fixes the class of each interval by the signs of its control poses P_k, so the optimum is
 // searched over the class patterns (one class per interval) and the least energy kept:
-//   1. the starts: every motion of `initial_motions` (e.g. the other methods' motions on the same
-//      problem), screw_bezier through the poses, and for every class pattern the Lie–Hermite start
-//      P_k exp(x(t)), x the cubic Hermite in the Lie algebra with x(t_k) = 0,
-//      x(t_{k+1}) = log(P̄_k P_{k+1}) (signs of the pattern) and end slopes the world twists W_k,
-//      W_{k+1} (given, or where none is given the Bessel mean of the pattern's chords, the rule of
-//      problem.hpp on these signs). A start is sampled on a fine grid and its sign carried
-//      continuously (each sample's sign chosen by a non-negative rotor dot product with the
-//      previous one, the grid refined where two samples turn by more than 60°), which gives its
-//      class pattern and the signs of P_k; its free control poses are its values at the Greville
-//      abscissae with those signs, a free twist its derivative at t_k.
+//   0. Segments. At a pose with a given twist the two sides share no unknown (P_k and W_k are
+//      fixed), and the energy is a sum over intervals, so the problem splits there into segments
+//      that are searched on their own and joined (a segment's lift negated where its first pose
+//      has the other sign).
+//   1. The starts: every motion of `initial_motions` (e.g. the other methods' motions on the same
+//      problem), screw_bezier through the poses, and for every class pattern the Hermite start:
+//      the rotor Q_k exp(y(t)), y the cubic Hermite in the rotation bivectors from 0 to
+//      log(Q̄_k Q_{k+1}) (the rotors of the pattern's signs) with slopes the rotation parts of W_k
+//      and W_{k+1}, and the reference point on the cubic Hermite of its positions and velocities
+//      (given, or where none is given the Bessel tangents of problem.hpp on the pattern's chords).
+//      (A Hermite in the full screw algebra couples the translation to the turn and swings it far
+//      on the long way round: start energies 10²–10⁵ times the optimum's, against 1.2–1.4 here.)
+//      A start is sampled on a grid of 32 per interval and its sign carried continuously (each
+//      sample's sign chosen by a non-negative rotor dot product with the previous one, the grid
+//      refined where two samples turn by more than 60°), which gives its class pattern and the
+//      signs of P_k; its free control poses are its values at the Greville abscissae with those
+//      signs, a free twist its derivative at t_k. Starts and solutions are compared by their
+//      energy on a finer rule than the solver's (2 panels of 2(d + 1) Gauss nodes per span), so
+//      that a long-way curve that rushes between the solver's nodes is not taken for a better one.
 //   2. The bound. On an interval of length h whose lift turns through at least Θ (θ for the short
 //      class, 2π − θ for the long one; the rotation path of a class is at least the geodesic
 //      distance in it), with f = |Iω| = |L| (L = R I ω the world angular momentum about the
@@ -83,16 +92,31 @@
 //      Hermite energy of c (or 3 |Δc − v h|²/h³ with one end velocity free, 0 with none). The
 //      bound of a pattern is the sum over its intervals (each interval relaxed on its own); it is
 //      exact for a rotation about a fixed principal axis of an isotropic body (the cubic in the
-//      angle). A pattern whose bound exceeds the least energy found so far, E_best (1 + 10⁻⁸)
-//      (the quadrature's allowance), cannot hold a better motion and is not solved.
-//   3. The search: the patterns in increasing order of bound (the k smallest subset sums of the
-//      long-class increments, a heap: every pattern generated once); E_best starts as the least
-//      energy of the starts (each a motion of the spline space meeting every constraint) and
-//      falls with every solve; per pattern not excluded, one coarse (K) solve from its start of
-//      least energy; at most `max_class_solves` patterns (`search_complete` says whether the cap
-//      cut the search). The half-step solve (2K) is run once, on the winner.
-// The result is invariant under S_k ↦ −S_k (the classes, the starts' lifts and the residuals see
-// only the rigid-body problem) up to rounding.
+//      angle). It sees only |Ω|, not its direction, so it excludes the long way only where the
+//      end angular momenta are too small to sweep 2π − θ cheaply.
+//   3. The search of a segment of at most `exhaustive_intervals` intervals: the patterns in
+//      increasing order of bound (the k smallest subset sums of the long-class increments, a
+//      heap: every pattern generated once); E_best starts as the least energy of the starts (each
+//      a motion of the spline space meeting every constraint) and falls with every solve; a
+//      pattern whose bound exceeds E_best (1 + 10⁻⁸) cannot hold a better motion and is not
+//      solved (this exclusion is rigorous). Every other pattern gets a screening solve (at most
+//      10 Levenberg–Marquardt iterations, relative tolerance 10⁻⁶) from its start of least
+//      energy; those within 10 % of the least screened energy are solved to
+//      `function_tolerance`, and the least kept. (Not rigorous: a pattern whose screened energy is
+//      more than 10 % above could still fall below; compare's invariant guards the result.) At
+//      most `max_class_solves` patterns per segment.
+//   4. A longer segment (interior poses without twists couple its intervals through W_k): the
+//      all-short pattern is solved; each interval is then searched as in 3 on its own twice,
+//      with that solution's twists at its ends as if given, and relaxed (an interior end's twist
+//      free); the patterns of these two sets of choices are solved where they differ, and the
+//      least kept. A coordinate-wise rule, not exhaustive (`search_complete` is false): on seeded
+//      3-pose problems that tempt the long way, the fixed-twist choices alone kept the short way
+//      24 % above the exhaustive optimum (the long way pays only with both intervals and the
+//      interior twist changed together), hence exhaustive_intervals = 2 by default.
+//   The half-step solve (2K) is run once, on the joined winner.
+// The result depends on the rigid-body problem, not on the signs S_k or −S_k it is written with
+// (the classes, the starts' lifts and the residuals see only the rigid-body problem), up to the
+// solver's convergence when the initial motions differ with the signs.
 #pragma once
 
 #include <functional>
@@ -136,7 +160,7 @@ struct OptimalMotionOptions {
   int max_class_solves = 64;
   /// Segments of at most this many intervals are searched over every pattern; longer ones by the
   /// interval-wise rule (file comment).
-  int exhaustive_intervals = 1;
+  int exhaustive_intervals = 2;
 };
 
 /// What one Ceres solve did.
@@ -147,8 +171,8 @@ struct OptimalSolveSummary {
   int iterations = 0;
   double initial_energy = 0;  ///< E of the start (quadrature of the residuals)
   double final_energy = 0;
-  bool converged = false;     ///< Ceres' termination type is CONVERGENCE
-  double seconds = 0;         ///< wall time of the solve (set-up included)
+  bool converged = false;  ///< Ceres' termination type is CONVERGENCE
+  double seconds = 0;      ///< wall time of the solve (set-up included)
   std::string brief_report;
 };
 
@@ -192,7 +216,8 @@ double class_energy_bound(const MotionProblem& problem, const Body& body,
 /// ⟨∇_V V, ∇_V V⟩. `sqrt_mass` = √m, `inertia_factor_t` = Lᵀ for I = L Lᵀ, `inertia` = I and
 /// `inertia_inverse` = I⁻¹ in body axes, `centre` the centre of mass in body coordinates.
 template <class T>
-Eigen::Matrix<T, 6, 1> covariant_acceleration_residual(const PoseDerivatives<T>& d, double sqrt_mass,
+Eigen::Matrix<T, 6, 1> covariant_acceleration_residual(const PoseDerivatives<T>& d,
+                                                       double sqrt_mass,
                                                        const Matrix3<double>& inertia_factor_t,
                                                        const Matrix3<double>& inertia,
                                                        const Matrix3<double>& inertia_inverse,
@@ -201,7 +226,8 @@ Eigen::Matrix<T, 6, 1> covariant_acceleration_residual(const PoseDerivatives<T>&
 /// The optimum (file comment). Throws ConstraintError(invalid) for an invalid problem
 /// (validate_constraints), bad options or body, and ConstraintError(singular) when the solve
 /// breaks down (a non-finite energy).
-OptimalMotionResult zefran_kumar(const MotionProblem& problem, const OptimalMotionOptions& options = {});
+OptimalMotionResult zefran_kumar(const MotionProblem& problem,
+                                 const OptimalMotionOptions& options = {});
 
 }  // namespace g4motion::fitting
 
@@ -212,12 +238,14 @@ OptimalMotionResult zefran_kumar(const MotionProblem& problem, const OptimalMoti
 namespace g4motion::fitting {
 
 template <class T>
-Eigen::Matrix<T, 6, 1> covariant_acceleration_residual(const PoseDerivatives<T>& d, double sqrt_mass,
+Eigen::Matrix<T, 6, 1> covariant_acceleration_residual(const PoseDerivatives<T>& d,
+                                                       double sqrt_mass,
                                                        const Matrix3<double>& inertia_factor_t,
                                                        const Matrix3<double>& inertia,
                                                        const Matrix3<double>& inertia_inverse,
                                                        const Vector3<double>& centre) {
-  const Vector3<T> acc = point_acceleration(d.pose, d.first, d.second, Vector3<T>(centre.cast<T>()));
+  const Vector3<T> acc =
+      point_acceleration(d.pose, d.first, d.second, Vector3<T>(centre.cast<T>()));
   const Vector3<T> w = angular_velocity_body(d.pose, d.first);
   const Vector3<T> dw = angular_acceleration_body(d.pose, d.first, d.second);
   const Vector3<T> iw = inertia.cast<T>() * w;
