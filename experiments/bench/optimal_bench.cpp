@@ -32,9 +32,10 @@ void run(benchmark::State& state, const MotionProblem& problem, bool half_step) 
 
 MotionProblem turn150() {
   const bench::V3 z = bench::V3::UnitZ();
-  return MotionProblem{{PoseConstraint{0, Pose<double>::identity(), Twist{bench::V3::Zero(), -3 * z}},
-                        PoseConstraint{1, Pose<double>::rotation(z, 150 * std::numbers::pi / 180),
-                                       Twist{bench::V3::Zero(), -3 * z}}}};
+  return MotionProblem{
+      {PoseConstraint{0, Pose<double>::identity(), Twist{bench::V3::Zero(), -3 * z}},
+       PoseConstraint{1, Pose<double>::rotation(z, 150 * std::numbers::pi / 180),
+                      Twist{bench::V3::Zero(), -3 * z}}}};
 }
 
 void optimum_example1_single(benchmark::State& state) { run(state, bench::example1(), false); }

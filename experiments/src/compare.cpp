@@ -130,9 +130,10 @@ void relate_to_optimum(ProblemResult& result) {
   const double allowance = z->energy_error.value_or(0.0) + kOptimumEnergyTolerance * z->energy_acc;
   for (const MethodRow& r : result.rows)
     if (&r != &*z && r.ok && r.meets_constraints && r.energy_acc < z->energy_acc - allowance) {
-      fail(*z, fmt::format("the optimum is above {} beyond its error: energy {:.10g} > {:.10g} + {:.3g} "
-                           "(energy_error + {:g} relative for the quadrature)",
-                           r.method, z->energy_acc, r.energy_acc, allowance, kOptimumEnergyTolerance));
+      fail(*z, fmt::format(
+                   "the optimum is above {} beyond its error: energy {:.10g} > {:.10g} + {:.3g} "
+                   "(energy_error + {:g} relative for the quadrature)",
+                   r.method, z->energy_acc, r.energy_acc, allowance, kOptimumEnergyTolerance));
       return;
     }
   if (z->energy_acc > 0)
