@@ -476,7 +476,7 @@ std::vector<InitialMotion> starts_of(const std::vector<Other>& others) {
   return out;
 }
 
-/// The minimal example: Ω = −3 about z at both ends, the end pose turned by `degrees`.
+/// A turn against its end angular velocities: Ω = −3 about z at both ends, the end pose turned by `degrees`.
 MotionProblem turning_example(double degrees) {
   const V3 z = V3::UnitZ();
   return MotionProblem{

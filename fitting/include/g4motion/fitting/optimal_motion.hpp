@@ -1,5 +1,5 @@
-// zefran_kumar — the reference optimum of issue 8: the motion of least covariant acceleration
-// energy (Žefran & Kumar 1998)
+// zefran_kumar — the reference optimum of the comparison: the motion of least covariant
+// acceleration energy (Žefran & Kumar 1998)
 //     E = ∫ ⟨∇_V V, ∇_V V⟩ dt = ∫ m|c̈|² + gᵀ I g dt,   g = ω̇ + I⁻¹(ω × Iω),
 // for the left-invariant metric of the body's mass m and inertia I about its centre c (c̈ the
 // centre's world acceleration, ω the body-frame angular velocity, Ṙ = R[ω]×; metrics.hpp derives
