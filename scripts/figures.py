@@ -5,8 +5,8 @@ usage: /usr/bin/python3 scripts/figures.py RESULTS.json FIGDIR
 
 Reads the results.json that `g4motion reproduce` writes and draws, for each example, the 3D path
 of the reference point of the Bezier motion, the slerp motion and the matrix-method baseline on
-the same control poses, and of two comparison methods built from the same constraints (the
-Belta-Kumar projected Hermite motion and the Zefran-Kumar least-energy optimum), with the body
+the same control poses, and of the methods the paper compares with (results.json "samples":
+built from the same constraints, each with its legend "label"), with the body
 frames of the Bezier motion at t = i/n (thick), its frames at a few samples (thin) and the control
 poses' own frames (dashed). Writes FIGDIR/<example>.png.
 
@@ -25,11 +25,25 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")
-METHODS = (("bezier", "Bezier (this paper)", "black", "-"),
+# The three curves of the comparison section, then the comparison methods of results.json's
+# "samples" (each with its "label"), in the order of the file, in the styles of COMPARISON_STYLES.
+SECTION = (("bezier", "Bezier (this paper)", "black", "-"),
            ("slerp", "slerp", "tab:orange", "--"),
-           ("matrix", "matrix method (polar)", "tab:purple", ":"),
-           ("belta_kumar", "Belta-Kumar (projected Hermite)", "tab:cyan", "-."),
-           ("zefran_kumar", "Zefran-Kumar optimum", "tab:olive", (0, (5, 1))))
+           ("matrix", "matrix method (polar)", "tab:purple", ":"))
+COMPARISON_STYLES = (("tab:cyan", "-."), ("tab:olive", (0, (5, 1))), ("tab:brown", "-"),
+                     ("tab:pink", "--"), ("tab:gray", ":"))
+
+
+def curves(samples):
+    """(key, label, colour, style) of every path to draw."""
+    out = [c for c in SECTION if c[0] in samples]
+    others = [k for k in samples
+              if k not in [c[0] for c in SECTION] and isinstance(samples[k], dict)
+              and "label" in samples[k]]
+    for i, key in enumerate(others):
+        colour, style = COMPARISON_STYLES[i % len(COMPARISON_STYLES)]
+        out.append((key, samples[key]["label"], colour, style))
+    return out
 
 
 def draw_frame(ax, origin, axes, scale, width, style="-"):
@@ -53,9 +67,7 @@ def figure(name, ex, path):
     fig = plt.figure(figsize=(8, 7))
     ax = fig.add_subplot(111, projection="3d")
     pts = []
-    for key, label, colour, style in METHODS:
-        if key not in samples:  # a comparison method that failed on this example
-            continue
+    for key, label, colour, style in curves(samples):  # a failed method is not in samples
         ref = samples[key]["reference"]
         pts += ref
         ax.plot([p[0] for p in ref], [p[1] for p in ref], [p[2] for p in ref],

@@ -34,7 +34,7 @@ std::vector<Pose<double>> quartic_poses() {
 }
 
 void io_sample_1e6(benchmark::State& state) {
-  const g4motion::io::AnyMotion motion = g4motion::BezierMotion<double>(quartic_poses(), 0.0, 1.0);
+  const g4motion::AnyMotion motion = g4motion::BezierMotion<double>(quartic_poses(), 0.0, 1.0);
   const std::vector<double> ts = g4motion::io::uniform_parameters(0.0, 1.0, kMillion);
   std::vector<g4motion::io::MotionSample> out(ts.size());
   for (auto _ : state) {
@@ -63,7 +63,7 @@ class NullBuffer : public std::streambuf {
 };
 
 void io_write_csv_1e6(benchmark::State& state) {
-  const g4motion::io::AnyMotion motion = g4motion::BezierMotion<double>(quartic_poses(), 0.0, 1.0);
+  const g4motion::AnyMotion motion = g4motion::BezierMotion<double>(quartic_poses(), 0.0, 1.0);
   const std::vector<double> ts = g4motion::io::uniform_parameters(0.0, 1.0, kMillion);
   std::vector<g4motion::io::MotionSample> samples;
   samples.reserve(ts.size());
@@ -81,7 +81,7 @@ void io_write_csv_1e6(benchmark::State& state) {
 
 // state.range(0): the threads of write_samples (0: the hardware's).
 void io_sample_csv_1e6(benchmark::State& state) {
-  const g4motion::io::AnyMotion motion = g4motion::BezierMotion<double>(quartic_poses(), 0.0, 1.0);
+  const g4motion::AnyMotion motion = g4motion::BezierMotion<double>(quartic_poses(), 0.0, 1.0);
   NullBuffer sink;
   std::ostream out(&sink);
   for (auto _ : state)

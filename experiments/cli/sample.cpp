@@ -134,7 +134,7 @@ int run_sample(const Args& args, std::ostream& out, std::ostream& err) {
   const io::SampleParameters parameters = n_text ? io::SampleParameters::uniform(file.t0, file.t1, n)
                                                  : io::SampleParameters::list(std::move(ts));
   try {
-    const io::AnyMotion motion = io::make_motion(file);
+    const AnyMotion motion = io::make_motion(file);
     if (csv) {
       io::AtomicFile target(*csv);
       io::write_samples(target.stream(), io::SampleFormat::csv, motion, parameters, point);

@@ -47,7 +47,7 @@ namespace {
 
 // invariance_defect's formula for a motion rebuilt from the changed problem, up to the sign of the
 // pose: S and −S are the same rigid transform, and a rebuilt motion (unlike one whose control poses
-// are mapped) may choose either (belta_kumar orients S(t) by a reference it rebuilds too).
+// are mapped) may choose either (a projected method orients S(t) by a reference it rebuilds too).
 double rebuilt_defect(const AnyMotion& m, const AnyMotion& changed, const Pose<double>& g,
                       Frame frame, int samples) {
   double worst = 0;

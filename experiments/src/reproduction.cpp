@@ -595,10 +595,13 @@ Json reproduce_example(const Json& e, const std::string& ptr) {
   samples["slerp"] = sampled_paths_json(slerp, t0, t1, ref);
   samples["matrix"] = sampled_paths_json(mat, t0, t1, ref);
   // The figures draw the methods the paper compares with beside the three of the comparison
-  // section.
-  for (const MethodProfile& p : compared.profiles)
-    if (find_method(p.method).has(MethodRole::paper_comparison))
-      samples[p.method] = paths_json(p.paths);
+  // section, with their legend labels.
+  for (const MethodProfile& p : compared.profiles) {
+    const Method& m = find_method(p.method);
+    if (!m.has(MethodRole::paper_comparison)) continue;
+    samples[p.method] = paths_json(p.paths);
+    samples[p.method]["label"] = m.label;
+  }
   out["samples"] = samples;
   Json frames = Json::array();
   for (std::size_t i = 0; i < npose; ++i) {

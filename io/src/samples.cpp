@@ -6,7 +6,6 @@
 #include <future>
 #include <iterator>
 #include <thread>
-#include <variant>
 
 #include <fmt/compile.h>
 #include <fmt/format.h>
@@ -55,7 +54,7 @@ SampleParameters SampleParameters::uniform(double t0, double t1, long long n) {
 }
 
 double reference_norm(const AnyMotion& motion) {
-  return std::visit([](const auto& m) { return static_cast<double>(m.reference_norm()); }, motion);
+  return motion.reference_norm();
 }
 
 MotionSample sample_motion(const AnyMotion& motion, double t, const Vector3<double>& point) {
@@ -65,11 +64,7 @@ MotionSample sample_motion(const AnyMotion& motion, double t, const Vector3<doub
 MotionSample sample_motion(const AnyMotion& motion, double t, const Vector3<double>& point, double norm_scale) {
   Kinematics<double> k;
   try {
-    k = std::visit(
-        [&](const auto& m) {
-          return kinematics_from_derivatives(t, m.evaluate_with_derivatives(t), point, norm_scale);
-        },
-        motion);
+    k = kinematics_from_derivatives(t, motion.evaluate_with_derivatives(t), point, norm_scale);
   } catch (const std::exception& e) {
     throw Error(ExitStatus::invalid_input,
                 "the motion cannot be evaluated at t = " + fmt_t(t) + ": " + e.what());

@@ -9,7 +9,6 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include <fmt/format.h>
@@ -122,9 +121,8 @@ void check_solution(const SolveSpec& spec, const AnyMotion& motion) {
   for (std::size_t i = 0; i < spec.poses.size(); ++i) {
     const auto& c = spec.poses[i];
     const std::string at = "/poses/" + std::to_string(i);
-    const Kinematics<double> k = std::visit(
-        [&](const auto& m) { return kinematics_from_derivatives(c.t, m.evaluate_with_derivatives(c.t), ref, norm_scale); },
-        motion);
+    const Kinematics<double> k =
+        kinematics_from_derivatives(c.t, motion.evaluate_with_derivatives(c.t), ref, norm_scale);
     if (!k.pose.is_finite() || !k.position.allFinite() || !k.velocity.allFinite() ||
         !k.angular_velocity_world.allFinite() || !std::isfinite(k.relative_norm))
       throw UnmetConstraintError(at, "the solved motion overflows double precision at t = " + number(c.t) +

@@ -12,8 +12,8 @@
 //                             errors carry the same JSON pointers as the command line
 //   end_control_pose, end_control_pose_family   Theorem 5.1 (fitting/end_construction.hpp)
 //   calc(expr, exact)         the calc language (io/calc.hpp)
-//   methods, default_methods, method_motion (ComparedMotion), compare
-//                             the comparison of `g4motion compare` (issue 8,
+//   methods, default_methods, method_claims, method_motion (ComparedMotion), compare
+//                             the comparison of `g4motion compare` (fitting/methods.hpp,
 //                             experiments/compare.hpp), only when built with g4motion::experiments
 //                             (G4MOTION_PYTHON_HAS_EXPERIMENTS; the attribute has_compare says so)
 //
@@ -39,7 +39,6 @@
 #include <tuple>
 #include <type_traits>
 #include <utility>
-#include <variant>
 #include <vector>
 
 #include "g4motion/algebra/pose.hpp"
@@ -59,7 +58,6 @@
 
 #ifdef G4MOTION_PYTHON_HAS_EXPERIMENTS
 #include "g4motion/experiments/compare.hpp"
-#include "g4motion/motion/kinematics.hpp"
 #endif
 
 namespace py = pybind11;
@@ -284,13 +282,12 @@ using BoundBezier = Bound<BezierMotion<double>>;
 using BoundBSpline = Bound<BSplineMotion<double>>;
 using BoundSlerp = Bound<SlerpMotion<double>>;
 
-py::object wrap(const io::AnyMotion& m, const Vec3& reference_point) {
-  return std::visit(
-      [&](const auto& motion) -> py::object {
-        using M = std::decay_t<decltype(motion)>;
-        return py::cast(Bound<M>{motion, reference_point});
-      },
-      m);
+/// The Python class of a motion file's motion (io::make_motion holds one of the three types).
+py::object wrap(const AnyMotion& m, const Vec3& reference_point) {
+  if (const auto* b = m.target<BezierMotion<double>>()) return py::cast(BoundBezier{*b, reference_point});
+  if (const auto* b = m.target<BSplineMotion<double>>()) return py::cast(BoundBSpline{*b, reference_point});
+  if (const auto* b = m.target<SlerpMotion<double>>()) return py::cast(BoundSlerp{*b, reference_point});
+  throw std::logic_error("wrap: a motion file's motion of another type");
 }
 
 template <class M>
@@ -376,12 +373,13 @@ py::dict sample_arrays(double t0, double t1, const std::vector<double>& ts, Samp
 
 /// sample(): every quantity `g4motion sample` reports, as arrays of N rows, computed without the
 /// GIL. An unevaluable or degenerate parameter raises ValueError naming t (io::sample_motion).
-template <class M>
-py::dict sample(const Bound<M>& b, const py::object& ts_in, const std::optional<long long>& n,
+/// B is a bound motion: its `motion` (a Motion) and `reference_point`.
+template <class B>
+py::dict sample(const B& b, const py::object& ts_in, const std::optional<long long>& n,
                 const py::object& point_in) {
   const Vec3 point = point_in.is_none() ? b.reference_point : vec3(point_in, "point");
   const std::vector<double> ts = sample_parameters(b.motion.t0(), b.motion.t1(), ts_in, n);
-  const io::AnyMotion any(b.motion);
+  const AnyMotion any(b.motion);
   const double norm_scale = io::reference_norm(any);  // O(control poses): once, not per sample
   return sample_arrays(b.motion.t0(), b.motion.t1(), ts,
                        [&](double t) { return io::sample_motion(any, t, point, norm_scale); });
@@ -392,8 +390,8 @@ py::dict sample(const Bound<M>& b, const py::object& ts_in, const std::optional<
 /// motion_sample/bezier_n4_1e6 times), without the GIL. The (N, 8) array owns the poses computed
 /// (no copy): a Pose<double> is exactly its 8 doubles.
 static_assert(sizeof(PoseD) == 8 * sizeof(double) && std::is_standard_layout_v<PoseD>);
-template <class M>
-py::array_t<double> poses(const Bound<M>& b, const py::object& ts_in, const std::optional<long long>& n) {
+template <class B>
+py::array_t<double> poses(const B& b, const py::object& ts_in, const std::optional<long long>& n) {
   std::vector<double> ts;
   if (n) {
     if (!ts_in.is_none()) throw py::value_error("poses: give either ts or n, not both");
@@ -439,10 +437,10 @@ void check_parameter(const M& m, double t) {
                           std::to_string(m.t0()) + ", " + std::to_string(m.t1()) + "]");
 }
 
-/// The methods every motion class shares.
-template <class M>
-void bind_common(py::class_<Bound<M>>& c) {
-  using B = Bound<M>;
+/// The methods every motion class shares (B: a bound motion, its `motion` and `reference_point`).
+template <class B>
+void bind_motion(py::class_<B>& c) {
+  using M = decltype(B::motion);
   c.def("evaluate",
         [](const B& b, double t) {
           check_parameter(b.motion, t);
@@ -465,21 +463,28 @@ void bind_common(py::class_<Bound<M>>& c) {
              return b.motion.derivative(t, order);
            },
            py::arg("t"), py::arg("order") = 1, "d^k S/dt^k at t (exact).")
-      .def("sample", &sample<M>, py::arg("ts") = py::none(), py::kw_only(), py::arg("n") = py::none(),
+      .def("sample", &sample<B>, py::arg("ts") = py::none(), py::kw_only(), py::arg("n") = py::none(),
            py::arg("point") = py::none(),
            "Kinematics at the parameters ts (or n equally spaced ones, ends included) of the body "
            "point `point` (default: the reference point), from exact derivatives: a dict of arrays "
            "t (N,), pose (N, 8), position, velocity, angular_velocity (world frame, per unit "
            "parameter), axis (N, 3), angle (N,), axis_defined (N,), acceleration and "
            "angular_acceleration (world frame, per unit parameter squared; N, 3).")
-      .def("poses", &poses<M>, py::arg("ts") = py::none(), py::kw_only(), py::arg("n") = py::none(),
+      .def("poses", &poses<B>, py::arg("ts") = py::none(), py::kw_only(), py::arg("n") = py::none(),
            "S(t) alone (as evaluated, not normalized) at the parameters ts, or at n equally spaced "
            "ones (ends included): an (N, 8) array.")
-      .def_property_readonly("control_poses", [](const B& b) { return pose_array(b.motion.control_poses()); },
+      .def_property_readonly("domain", [](const B& b) { return py::make_tuple(b.motion.t0(), b.motion.t1()); })
+      .def_property_readonly("reference_point", [](const B& b) { return array3(b.reference_point); });
+}
+
+/// The methods of the motion-file classes (Bézier, B-spline, slerp).
+template <class M>
+void bind_common(py::class_<Bound<M>>& c) {
+  using B = Bound<M>;
+  bind_motion(c);
+  c.def_property_readonly("control_poses", [](const B& b) { return pose_array(b.motion.control_poses()); },
                              "The control poses, an (m, 8) array (coefficient order of Pose).")
       .def_property_readonly("degree", [](const B& b) { return b.motion.degree(); })
-      .def_property_readonly("domain", [](const B& b) { return py::make_tuple(b.motion.t0(), b.motion.t1()); })
-      .def_property_readonly("reference_point", [](const B& b) { return array3(b.reference_point); })
       .def("to_dict", [](const B& b) { return from_json(io::to_json(motion_file(b))); },
            "The motion file (io/motion_file.hpp) as a dict.")
       .def("to_json", [](const B& b) { return io::motion_file_text(motion_file(b)); },
@@ -732,31 +737,6 @@ BoundCompared method_motion(const py::object& spec, const std::string& method) {
   return BoundCompared{std::move(out.motion), problem.problem.reference_point, method, out.energy_error};
 }
 
-void check_compared_parameter(const AnyMotion& m, double t) {
-  if (!std::isfinite(t) || t < m.t0() || t > m.t1())
-    throw py::value_error("t = " + std::to_string(t) + " is outside the domain [" + std::to_string(m.t0()) +
-                          ", " + std::to_string(m.t1()) + "]");
-}
-
-/// sample() of a compared motion: what BezierMotion.sample reports (the same keys and shapes), from
-/// motion/kinematics.hpp's kinematics() on the method's exact S, S′, S″, with io::sample_motion's
-/// checks and output conventions (io::sample_from_kinematics). Without the GIL.
-py::dict sample_compared(const BoundCompared& b, const py::object& ts_in, const std::optional<long long>& n,
-                         const py::object& point_in) {
-  const AnyMotion& m = b.motion;
-  const Vec3 point = point_in.is_none() ? b.reference_point : vec3(point_in, "point");
-  const std::vector<double> ts = sample_parameters(m.t0(), m.t1(), ts_in, n);
-  return sample_arrays(m.t0(), m.t1(), ts, [&](double t) {
-    Kinematics<double> k;
-    try {
-      k = kinematics(m, t, point);
-    } catch (const std::exception& e) {
-      throw py::value_error("the motion cannot be evaluated at t = " + std::to_string(t) + ": " + e.what());
-    }
-    return io::sample_from_kinematics(k, t);
-  });
-}
-
 py::array_t<double> points_array(const std::vector<Vec3>& points) {
   py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t{3}});
   double* p = out.mutable_data();
@@ -832,41 +812,14 @@ py::list compare(const py::object& spec, const py::object& methods, bool profile
 }
 
 void bind_compare(py::module_& m) {
-  py::class_<BoundCompared>(m, "ComparedMotion",
-                            "The motion of one method of `g4motion compare` (experiments/compare.hpp), built "
-                            "by method_motion(spec, method): exact S, S′, S″ on its domain.")
-      .def("evaluate",
-           [](const BoundCompared& b, double t) {
-             check_compared_parameter(b.motion, t);
-             return b.motion.evaluate(t);
-           },
-           py::arg("t"), "S(t) as evaluated (not normalized).")
-      .def("__call__",
-           [](const BoundCompared& b, double t) {
-             check_compared_parameter(b.motion, t);
-             return b.motion.evaluate(t);
-           },
-           py::arg("t"))
-      .def("derivative",
-           [](const BoundCompared& b, double t, int order) {
-             check_compared_parameter(b.motion, t);
-             if (order < 0 || order > AnyMotion::kMaxDerivativeOrder)
-               throw py::value_error("derivative: order must be in [0, " +
-                                     std::to_string(AnyMotion::kMaxDerivativeOrder) +
-                                     "] for a compared motion");
-             return b.motion.derivative(t, order);
-           },
-           py::arg("t"), py::arg("order") = 1, "d^k S/dt^k at t (exact), k = 0, 1, 2.")
-      .def("sample", &sample_compared, py::arg("ts") = py::none(), py::kw_only(), py::arg("n") = py::none(),
-           py::arg("point") = py::none(),
-           "Kinematics at the parameters ts (or n equally spaced ones, ends included) of the body "
-           "point `point` (default: the spec's reference point): the dict of BezierMotion.sample "
-           "(t, pose, position, velocity, angular_velocity, axis, angle, axis_defined, acceleration, "
-           "angular_acceleration).")
-      .def_property_readonly("domain", [](const BoundCompared& b) { return py::make_tuple(b.motion.t0(), b.motion.t1()); })
+  py::class_<BoundCompared> compared(m, "ComparedMotion",
+                                     "The motion of one method of `g4motion compare` "
+                                     "(fitting/methods.hpp), built by method_motion(spec, method): "
+                                     "exact S, S′, S″ on its domain.");
+  bind_motion(compared);
+  compared
       .def_property_readonly("breakpoints", [](const BoundCompared& b) { return values_array(b.motion.breakpoints()); },
                              "t0, the interior breakpoints (or knots) of the method's motion, t1.")
-      .def_property_readonly("reference_point", [](const BoundCompared& b) { return array3(b.reference_point); })
       .def_property_readonly("method", [](const BoundCompared& b) { return b.method; })
       .def_property_readonly("energy_error", [](const BoundCompared& b) { return optional_object(b.energy_error); },
                              "The discretisation error |E_K − E_2K| of the reference optimum (None for the other "

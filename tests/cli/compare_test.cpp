@@ -14,12 +14,22 @@
 
 #include "cli/cli_test_util.hpp"
 #include "commands.hpp"
+#include "g4motion/fitting/methods.hpp"
 
 namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
 using Result = g4motion::cli::test::CommandResult;
+
+// The name of registered method i (fitting/methods.hpp), and the first that claims to meet the
+// constraints (the command is tested on whatever methods are registered).
+std::string method(std::size_t i) { return g4motion::fitting::method_registry().at(i).name; }
+std::string meeting_method() {
+  for (const auto& m : g4motion::fitting::method_registry())
+    if (m.claims(g4motion::fitting::MethodProperty::meets_constraints)) return m.name;
+  return "";
+}
 
 Result run(const std::vector<std::string>& args) {
   return g4motion::cli::test::run_command(g4motion::cli::run_compare, args);
@@ -70,8 +80,10 @@ class CompareCommand : public g4motion::cli::test::TempDirTest {
 
 TEST_F(CompareCommand, SpecsWriteTheResults) {
   const fs::path out = dir_ / "out";
+  const std::string first = meeting_method(), second = method(2), third = method(3);
+  ASSERT_TRUE(first != second && first != third);
   const Result r = run({spec("example1"), spec("example3"), "--methods",
-                        "g4_bezier,slerp_same_poses,screw_bezier", "--out", out.string()});
+                        first + "," + second + "," + third, "--out", out.string()});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;  // no progress bar when stderr is not a terminal
   const std::vector<std::string> csv = lines(read(out / "results.csv"));
@@ -82,13 +94,14 @@ TEST_F(CompareCommand, SpecsWriteTheResults) {
                          "construct_us,eval_ns",
                          0),
             0u);
-  EXPECT_EQ(csv[1].rfind("example1,g4_bezier,", 0), 0u);
-  EXPECT_EQ(csv[6].rfind("example3,screw_bezier,", 0), 0u);
+  EXPECT_EQ(csv[1].rfind("example1," + first + ",", 0), 0u);
+  EXPECT_EQ(csv[6].rfind("example3," + third + ",", 0), 0u);
   const json prof = json::parse(read(out / "profiles.json"));
   EXPECT_EQ(prof["problems"].size(), 2u);
   const json info = json::parse(read(out / "run.json"));
   EXPECT_EQ(info["kind"], "specs");
-  EXPECT_NE(read(out / "summary.md").find("| g4_bezier | 2 | 0 | **✓** |"), std::string::npos);
+  EXPECT_NE(read(out / "summary.md").find("| " + first + " | 2 | 0 | **✓** |"),
+            std::string::npos);
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_FALSE(e.path().filename().string().starts_with(".compare-staging-"));
 }
@@ -125,7 +138,7 @@ TEST_F(CompareCommand, InvalidInputIsStatus2AndWritesNothing) {
            {"--suite", "4", "--shard", "4/3"},
            {"--suite", "4", "--shard", "x"},
            {spec("example1"), "--shard", "1/2"},
-           {"--suite", "4", "--methods", "g4_bezier,nonsense"},
+           {"--suite", "4", "--methods", method(0) + ",nonsense"},
            {"--suite", "0"},
            {"--suite", "1000001"},  // limits::kMaxSuiteProblems
            {spec("example1"), "--suite", "3"},
@@ -163,7 +176,7 @@ TEST_F(CompareCommand, NoMethodMeetsTheConstraintsIsStatus3) {
 }
 
 TEST_F(CompareCommand, ShardsMergeIntoTheUnshardedRun) {
-  const std::string methods = "g4_bezier,screw_bezier,product_bezier";
+  const std::string methods = method(0) + "," + method(3) + "," + method(4);
   const fs::path whole = dir_ / "whole";
   ASSERT_EQ(run({"--suite", "7", "--seed", "11", "--methods", methods, "--out", whole.string()}).status, 0);
   std::vector<std::string> merge{"--merge"};
@@ -221,7 +234,7 @@ TEST_F(CompareCommand, Figures) {
     GTEST_SKIP() << "no matplotlib";
   const fs::path out = dir_ / "out";
   const std::string script = g4motion::cli::test::source_dir() + "/scripts/compare_figures.py";
-  const Result r = run({spec("example2"), "--methods", "g4_bezier,product_bezier", "--figures",
+  const Result r = run({spec("example2"), "--methods", method(0) + "," + method(4), "--figures",
                         "--script", script, "--out", out.string()});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_GT(fs::file_size(out / "figures" / "example2.png"), 1000u);

@@ -76,7 +76,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const std::exception& e) {
     fuzz::unexpected_exception("the motion file's text read back", e);
   }
-  std::optional<io::AnyMotion> motion;
+  std::optional<AnyMotion> motion;
   try {
     motion.emplace(io::make_motion(file));
   } catch (const std::exception& e) {

@@ -134,8 +134,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!same_bits(file.t0, spec.poses.front().t) || !same_bits(file.t1, spec.poses.back().t))
     finding("the domain [" + num(file.t0) + ", " + num(file.t1) + "] is not the constraints' span");
   try {
-    const io::AnyMotion motion = io::make_motion(file);
-    std::visit([&](const auto& m) { check_constraints(m, spec); }, motion);
+    const AnyMotion motion = io::make_motion(file);
+    check_constraints(motion, spec);
     check_same_file(file, io::parse_motion_file_text(io::motion_file_text(file)));
   } catch (const std::exception& e) {
     // Even an io::Error is a finding: solve's output must read back.

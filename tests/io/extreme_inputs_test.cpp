@@ -43,8 +43,7 @@ void expect_constraints_met(const std::string& spec_text, bool sampled = true) {
   w_scale = std::max(w_scale, 1.0 / span);
   for (std::size_t i = 0; i < spec.poses.size(); ++i) {
     const auto& c = spec.poses[i];
-    const Kinematics<double> k =
-        std::visit([&](const auto& m) { return kinematics(m, c.t, spec.reference_point); }, motion);
+    const Kinematics<double> k = kinematics(motion, c.t, spec.reference_point);
     ASSERT_FALSE(k.degenerate) << i;
     ASSERT_TRUE(k.position.allFinite() && k.velocity.allFinite() &&
                 k.angular_velocity_world.allFinite())

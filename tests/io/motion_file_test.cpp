@@ -75,9 +75,9 @@ TEST(MotionFile, TextSyntaxErrorsAndDomainRules) {
            {"degree", 1},
            {"control_poses", {{1, 0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 1, 0, 0, 0}}},
            {"domain", {2, 4}}});
-  const AnyMotion motion = make_motion(m);
-  ASSERT_TRUE(std::holds_alternative<g4motion::SlerpMotion<double>>(motion));
-  EXPECT_EQ(std::get<g4motion::SlerpMotion<double>>(motion).t1(), 4.0);
+  const g4motion::AnyMotion motion = make_motion(m);
+  ASSERT_NE(motion.target<g4motion::SlerpMotion<double>>(), nullptr);
+  EXPECT_EQ(motion.target<g4motion::SlerpMotion<double>>()->t1(), 4.0);
   EXPECT_THROW(read_motion_file("/nonexistent/dir/m.json"), IoError);
 }
 

@@ -115,7 +115,7 @@ TEST(SampleMotion, AccelerationsAreTheExactKinematics) {
   // body ones), for the body point asked for, in every output format.
   const AnyMotion m = random_motion();
   const Vector3<double> point(0.5, -1, 2);
-  const auto& bezier = std::get<BezierMotion<double>>(m);
+  const auto& bezier = *m.target<BezierMotion<double>>();
   for (const double t : {0.0, 0.7, 2.0}) {
     const MotionSample s = sample_motion(m, t, point);
     const Kinematics<double> k = kinematics(bezier, t, point);
@@ -150,7 +150,7 @@ TEST(SampleMotion, AnAccelerationBeyondDoubleIsAnError) {
       {Pose<double>(1, 0, 0, 0, 0, 0, 0, 0), Pose<double>(1, 1, 0, 0, 0, 0, 0, 0),
        Pose<double>(1, 0, 0, 0, 0, 0, 0, 0)},
       0.0, 1e-200);
-  const auto& bezier = std::get<BezierMotion<double>>(m);
+  const auto& bezier = *m.target<BezierMotion<double>>();
   const Kinematics<double> k = kinematics(bezier, 0.0, Vector3<double>(Vector3<double>::Zero()));
   ASSERT_TRUE(k.position.allFinite() && k.velocity.allFinite() &&
               k.angular_velocity_world.allFinite());

@@ -15,6 +15,7 @@ Method belta_kumar_method() {
           .origin =
               "Belta & Kumar [34]: the Hermite interpolant of the 4×4 matrices projected onto "
               "SE(3) with the body's inertia",
+          .label = "Belta-Kumar (projected Hermite)",
           .construct =
               [](const CompareProblem& p) {
                 return MethodOutput{belta_kumar_motion(p), {}};

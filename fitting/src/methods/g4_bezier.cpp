@@ -15,6 +15,7 @@ Method g4_bezier_method() {
   return {.name = "g4_bezier",
           .description = "G4 Bezier motion (Theorem 5.1 ends, interpolated interior)",
           .origin = "this paper, as `g4motion solve` builds it",
+          .label = "G4 Bezier",
           .construct =
               [](const CompareProblem& p) {
                 return MethodOutput{g4_bezier_motion(p), {}};

@@ -25,6 +25,7 @@ Method g4_bspline_method() {
   return {.name = "g4_bspline",
           .description = "clamped G4 B-spline through the poses",
           .origin = "",
+          .label = "G4 B-spline",
           .construct =
               [](const CompareProblem& p) {
                 return MethodOutput{g4_bspline_motion(p), {}};

@@ -13,6 +13,7 @@ Method product_bezier_method() {
   return {.name = "product_bezier",
           .description = "piecewise cubic SO(3) x R3 de Casteljau",
           .origin = "Lie-group de Casteljau on SO(3) × R³",
+          .label = "product Bezier (SO(3) x R3)",
           .construct =
               [](const CompareProblem& p) {
                 return MethodOutput{product_bezier_motion(p), {}};

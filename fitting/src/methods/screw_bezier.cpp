@@ -13,6 +13,7 @@ Method screw_bezier_method() {
   return {.name = "screw_bezier",
           .description = "piecewise cubic SE(3) de Casteljau (screw steps)",
           .origin = "Lie-group de Casteljau on SE(3)",
+          .label = "screw Bezier (SE(3))",
           .construct =
               [](const CompareProblem& p) {
                 return MethodOutput{screw_bezier_motion(p), {}};

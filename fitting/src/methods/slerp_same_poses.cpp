@@ -14,6 +14,7 @@ Method slerp_same_poses_method() {
   return {.name = "slerp_same_poses",
           .description = "slerp tableau on the g4_bezier control poses",
           .origin = "the slerp tableau on the control poses of g4_bezier, = slerp above",
+          .label = "slerp on the G4 Bezier control poses",
           .construct =
               [](const CompareProblem& p) {
                 return MethodOutput{slerp_same_poses_motion(p), {}};

@@ -18,6 +18,7 @@ Method zefran_kumar_method() {
       .origin =
           "Žefran & Kumar [33]: the least covariant-acceleration energy through the same "
           "constraints, solved numerically",
+      .label = "Zefran-Kumar optimum",
       .construct =
           [](const CompareProblem& p) {
             OptimalMotionResult z = zefran_kumar_result(p);

@@ -1,5 +1,5 @@
 // The problem every comparison method takes (methods.hpp): the constraints of problem.hpp, the
-// body whose energies are measured (and that belta_kumar and zefran_kumar weigh by), and its name
+// body whose energies are measured (and that the body-weighted methods depend on), and its name
 // in the results. A change of world or body frame acts on the whole problem (changed_problem).
 #pragma once
 

@@ -69,6 +69,8 @@ struct Method {
   std::string description;
   /// Where it comes from, one phrase for the reproduction report (may be empty).
   std::string origin;
+  /// A short name for figure legends.
+  std::string label;
   /// Builds the motion; throws (ConstraintError, std::invalid_argument, std::domain_error, ...)
   /// when the method cannot.
   MethodOutput (*construct)(const CompareProblem&) = nullptr;

@@ -10,10 +10,10 @@
 #pragma once
 
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "g4motion/io/json.hpp"
+#include "g4motion/motion/any_motion.hpp"
 #include "g4motion/motion/bezier.hpp"
 #include "g4motion/motion/bspline.hpp"
 #include "g4motion/motion/slerp.hpp"
@@ -51,8 +51,8 @@ MotionFile make_motion_file(const BSplineMotion<double>& m,
 MotionFile make_motion_file(const SlerpMotion<double>& m,
                             const Vector3<double>& reference_point = Vector3<double>::Zero());
 
-using AnyMotion = std::variant<BezierMotion<double>, BSplineMotion<double>, SlerpMotion<double>>;
-/// The motion a (parsed) file describes; throws InputError.
+/// The motion a (parsed) file describes (holding a BezierMotion, BSplineMotion or SlerpMotion);
+/// throws InputError.
 AnyMotion make_motion(const MotionFile& m);
 
 }  // namespace g4motion::io
