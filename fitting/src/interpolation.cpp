@@ -1,5 +1,6 @@
 // Bézier interpolation with end constraints on speed (see interpolation.hpp).
 #include "g4motion/fitting/interpolation.hpp"
+#include "g4motion/fitting/sign_rule.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -47,11 +48,8 @@ void validate_constraints(std::span<const PoseConstraint> c) {
 std::vector<PoseConstraint> apply_sign_rule(std::span<const PoseConstraint> c, SignRule rule) {
   std::vector<PoseConstraint> out(c.begin(), c.end());
   if (rule == SignRule::continuous) {
-    for (std::size_t i = 1; i < out.size(); ++i) {
-      const auto a = out[i - 1].pose.real_quat();
-      const auto b = out[i].pose.real_quat();
-      if (g4motion::dot(a, b) < 0) out[i].pose = -out[i].pose;
-    }
+    for (std::size_t i = 1; i < out.size(); ++i)
+      out[i].pose = out[i].pose * aligned_sign(out[i - 1].pose, out[i].pose);
   }
   return out;
 }

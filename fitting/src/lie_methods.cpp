@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "g4motion/fitting/end_construction.hpp"
+#include "g4motion/fitting/sign_rule.hpp"
 
 namespace g4motion::fitting {
 
@@ -63,7 +64,7 @@ Pose<double> rotation_twist(const Vector3<double>& omega, double scale) {
 double lie_cubic_max_angular_speed(double h) { return 6.0 * std::numbers::pi / h; }
 
 PiecewiseMotion<SlerpMotion<double>> screw_bezier(const MotionProblem& problem) {
-  const std::vector<PoseConstraint> c = prepared(problem);
+  std::vector<PoseConstraint> c = prepared(problem);
   const Vector3<double>& r = problem.reference_point;
   std::vector<SlerpMotion<double>> segments;
   segments.reserve(c.size() - 1);
@@ -71,8 +72,12 @@ PiecewiseMotion<SlerpMotion<double>> screw_bezier(const MotionProblem& problem) 
     const double h = c[k + 1].t - c[k].t;
     const Pose<double> w0 = world_twist_of(c[k], r);
     const Pose<double> w1 = world_twist_of(c[k + 1], r);
-    std::vector<Pose<double>> p{c[k].pose, c[k].pose * exp(w0 * (h / 3)),
-                                c[k + 1].pose * exp(w1 * (-h / 3)), c[k + 1].pose};
+    // P1 follows P0's sign and P3 P2's; P2's is P1's (the middle leg the short way), and the next
+    // segment starts from this one's P3 (one continuous curve of rotors).
+    const Pose<double> p1 = c[k].pose * exp(w0 * (h / 3));
+    const double sigma = aligned_sign(p1, c[k + 1].pose * exp(w1 * (-h / 3)));
+    c[k + 1].pose = c[k + 1].pose * sigma;
+    std::vector<Pose<double>> p{c[k].pose, p1, c[k + 1].pose * exp(w1 * (-h / 3)), c[k + 1].pose};
     segments.push_back(checked(SlerpMotion<double>(std::move(p), c[k].t, c[k + 1].t), k));
   }
   return PiecewiseMotion<SlerpMotion<double>>(std::move(segments));
@@ -80,16 +85,19 @@ PiecewiseMotion<SlerpMotion<double>> screw_bezier(const MotionProblem& problem) 
 
 PiecewiseMotion<ProductBezierMotion<double>> product_bezier(const MotionProblem& problem) {
   using PB = ProductBezierMotion<double>;
-  const std::vector<PoseConstraint> c = prepared(problem);
+  std::vector<PoseConstraint> c = prepared(problem);
   const Vector3<double>& r = problem.reference_point;
   std::vector<PB> segments;
   segments.reserve(c.size() - 1);
   for (std::size_t k = 0; k + 1 < c.size(); ++k) {
     const double h = c[k + 1].t - c[k].t;
     const Pose<double> r0 = PB::rotation_part(c[k].pose);
-    const Pose<double> r3 = PB::rotation_part(c[k + 1].pose);
     const Pose<double> r1 = r0 * exp(rotation_twist(c[k].twist->angular_velocity, h / 3));
-    const Pose<double> r2 = r3 * exp(rotation_twist(c[k + 1].twist->angular_velocity, -h / 3));
+    const Pose<double> step = exp(rotation_twist(c[k + 1].twist->angular_velocity, -h / 3));
+    // R2 takes R1's side (the middle leg the short way), S_{k+1} its sign, and the next segment
+    // starts from this one's end.
+    c[k + 1].pose = c[k + 1].pose * aligned_sign(r1, PB::rotation_part(c[k + 1].pose) * step);
+    const Pose<double> r2 = PB::rotation_part(c[k + 1].pose) * step;
     const Vector3<double> p0 = c[k].pose.transform_point(r);
     const Vector3<double> p3 = c[k + 1].pose.transform_point(r);
     const Vector3<double> p1 = p0 + c[k].twist->velocity * (h / 3);

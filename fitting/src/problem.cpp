@@ -4,11 +4,13 @@
 #include <cstddef>
 
 #include "g4motion/fitting/end_construction.hpp"
+#include "g4motion/fitting/sign_rule.hpp"
 
 namespace g4motion::fitting {
 
 Pose<double> chord_twist(const PoseConstraint& a, const PoseConstraint& b) {
-  const Pose<double> relative = a.pose.normalized().reverse() * b.pose.normalized();
+  // The relative pose with a rotor of non-negative scalar part: the principal logarithm.
+  const Pose<double> relative = canonical_sign(a.pose.normalized().reverse() * b.pose.normalized());
   Pose<double> c = log(relative) / (b.t - a.t);
   // A unit relative pose has no scalar or εω part in its logarithm; drop their rounding.
   c[Pose<double>::kScalar] = 0;

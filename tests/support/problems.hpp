@@ -104,8 +104,10 @@ void expect_meets_constraints(const PiecewiseMotion<Segment>& m, const fitting::
   EXPECT_EQ(m.t0(), c.front().t) << what;
   EXPECT_EQ(m.t1(), c.back().t) << what;
   for (std::size_t k = 0; k < c.size(); ++k) {
-    const Pose<double> want = c[k].pose.normalized();
     const Kinematics<double> kin = kinematics(m, c[k].t, r);
+    // S and −S are one pose (problem.hpp): the motion meets it with either sign.
+    Pose<double> want = c[k].pose.normalized();
+    if (max_abs_diff(kin.pose, -want) < max_abs_diff(kin.pose, want)) want = -want;
     const double ep = max_abs_diff(kin.pose, want) / (1 + max_abs(want));
     const double ev = std::max(rel(kin.velocity, c[k].twist->velocity),
                                rel(kin.angular_velocity_world, c[k].twist->angular_velocity));

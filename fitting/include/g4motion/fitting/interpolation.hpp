@@ -23,7 +23,8 @@
 // cos(γ/2) for a pose (r, a, γ) — this is what reproduces the paper's examples (example 3's mid
 // pose has γ = −32°, cos(γ/2) > 0). SignRule::continuous flips each pose after the first, in
 // order, so that its rotational part has a non-negative 4-dimensional dot product with that of
-// the previous one (the shorter way round).
+// the previous one (the shorter way round; sign_rule.hpp's aligned_sign, with its tie rule at a
+// half turn). A comparison chooses the signs from the transforms alone (sign_rule.hpp).
 #pragma once
 
 #include <cstddef>

@@ -2,8 +2,8 @@
 // MotionProblem (problem.hpp), meeting every pose, reference-point velocity and world angular
 // velocity — the given ones, and at a pose without them the shared rule of problem.hpp
 // (with_twists) — and C¹ at the breakpoints. One cubic per interval [t_k, t_{k+1}],
-// h = t_{k+1} − t_k, from the end poses S_k, S_{k+1} (normalized, signs as given) and their world twists W_k, W_{k+1}
-// (S′ = S W; problem.hpp, end_construction.hpp's world_twist).
+// h = t_{k+1} − t_k, from the end poses S_k, S_{k+1} (normalized) and their world twists W_k,
+// W_{k+1} (S′ = S W; problem.hpp, end_construction.hpp's world_twist).
 //
 // screw_bezier — the de Casteljau construction on SE(3) with screw (geodesic) steps of Park &
 // Ravani (1995), U exp(u log(U⁻¹V)): on unit even elements this is exactly the slerp tableau
@@ -19,6 +19,19 @@
 // |Ω| < 6π/h at both ends of every interval (else ConstraintError::Kind::infeasible). Compare the
 // G4 Bézier's |Ω| < 2n/h (Theorem 5.1).
 //
+// Signs (problem.hpp: a problem is rigid-body data). P1 is built from P0 and P2 from P3, so only
+// the relative sign of the two halves is a choice: P2 and P3 are taken with the sign σ that puts
+// P2 on P1's side (sign_rule.hpp's aligned_sign: the rotor of P̄1P2 has a non-negative scalar
+// part), so the middle leg turns through less than a half turn — the principal logarithm of the
+// 4×4 matrices, as the Lie-group de Casteljau on SE(3) takes it; the next segment starts from
+// this P3, so the piecewise motion is one continuous curve of rotors (at t_k it is ±S_k). The end legs P̄0P1 = exp(W_k h/3)
+// and P̄2P3 are fixed by the twists; where |Ω|h/3 < π they too are the principal logarithm, and
+// the whole tableau is the matrix de Casteljau with principal logarithms at every leg wherever
+// each of its legs turns through less than a half turn (tests/fitting/lie_reference_test.cpp).
+// (Where |Ω|h/3 ≥ π the matrix construction cannot meet Ω at all; the rotor one still does.) The
+// motion's transforms are then the same whichever sign each S_k is given with; the chord twists of
+// the filling rule are the principal ones (problem.hpp).
+//
 // product_bezier — SO(3) × R³ (product_bezier.hpp): per interval a cubic ProductBezierMotion with
 // the polynomial Bézier control points of the reference point's path
 //     p0 = q_k,  p1 = q_k + v_k h/3,  p2 = q_{k+1} − v_{k+1} h/3,  p3 = q_{k+1}   (q = S̄rS),
@@ -29,9 +42,11 @@
 // R′ = R·((Ω/2)·b) is Ω. (In Hamilton quaternions q = conj(qa), x ↦ q x q*: q1 = exp(h Ω/6) q0,
 // the world-frame angular velocity acting on the left.) Same bound |Ω| < 6π/h. The control poses
 // handed to ProductBezierMotion are R_i·T(p_i − R_i r), which put r at p_i with rotation R_i.
+// Signs as for screw_bezier: R2 and S_{k+1} take the sign that puts R2 on R1's side, so the middle
+// rotation leg is the principal one (the SO(3) de Casteljau on 3×3 matrices).
 //
 // Both throw ConstraintError: invalid input (validate_constraints), infeasible |Ω| (index of the
-// pose), singular where a middle leg P̄1P2 is a rotation through 2π (no unique screw).
+// pose), singular where a leg of the tableau is a rotation through 2π (no unique screw).
 #pragma once
 
 #include "g4motion/fitting/interpolation.hpp"
