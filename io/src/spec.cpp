@@ -165,8 +165,9 @@ void check_solution(const SolveSpec& spec, const AnyMotion& motion) {
 
 SolveSpec parse_spec(const Json& j) {
   if (!j.is_object()) throw InputError("", "a spec must be a JSON object");
-  reject_unknown_fields(j, "", {"motion", "degree", "reference_point", "angle_unit", "poses", "body"},
-                        " (expected motion, degree, reference_point, angle_unit, poses, body)");
+  reject_unknown_fields(j, "",
+                        {"motion", "degree", "reference_point", "angle_unit", "sign_rule", "poses", "body"},
+                        " (expected motion, degree, reference_point, angle_unit, sign_rule, poses, body)");
   SolveSpec s;
   if (j.contains("motion")) {
     const Json& m = j["motion"];
@@ -193,6 +194,13 @@ SolveSpec parse_spec(const Json& j) {
     if (!u.is_string() || (u != "rad" && u != "deg"))
       throw InputError("/angle_unit", "must be \"rad\" or \"deg\"");
     if (u == "deg") unit = std::numbers::pi / 180.0;
+  }
+  if (j.contains("sign_rule")) {
+    const Json& r = j["sign_rule"];
+    const std::optional<fitting::PoseSignRule> rule =
+        r.is_string() ? fitting::sign_rule_of_name(r.get<std::string>()) : std::nullopt;
+    if (!rule) throw InputError("/sign_rule", "must be \"given\", \"least_energy\" or \"continuous\"");
+    s.sign_rule = *rule;
   }
   const Json& poses = require_field(j, "poses", "");
   if (!poses.is_array()) throw InputError("/poses", "expected an array of poses");
@@ -229,14 +237,22 @@ SolveSpec parse_spec(const Json& j) {
       a /= largest;
       a.normalize();
     }
-    c.pose = Pose<double>::from_position_axis_angle(r, a, angle);
+    // "position" is where the reference point is (spec.hpp): the body origin goes to
+    // position − R·reference_point, R the rotation through the angle about the axis.
+    const Pose<double> rotation = Pose<double>::rotation(a, angle);
+    c.pose = rotation * Pose<double>::translation(r - rotation.transform_point(s.reference_point));
     if (!c.pose.is_finite()) throw InputError(ptr, "the pose is not finite in double precision");
     const bool hv = p.contains("velocity"), hw = p.contains("angular_velocity");
     if (hv != hw)
       throw InputError(ptr + (hv ? "/angular_velocity" : "/velocity"),
                       "missing: velocity and angular_velocity come together");
-    if (hv) c.twist = fitting::Twist{read_vector3(p["velocity"], ptr + "/velocity"),
-                                     read_vector3(p["angular_velocity"], ptr + "/angular_velocity")};
+    // Angular rates in the spec's angle unit per unit t (per unit t² for the acceleration).
+    const auto angular = [&](const char* field) {
+      const Vector3<double> w = read_vector3(p[field], ptr + "/" + field) * unit;
+      if (!w.allFinite()) throw InputError(ptr + "/" + field, "not finite in radians");
+      return w;
+    };
+    if (hv) c.twist = fitting::Twist{read_vector3(p["velocity"], ptr + "/velocity"), angular("angular_velocity")};
     // The accelerations (fitting::TwistRate): together, and only where the velocities are given
     // (the end construction builds the second control pose from the first).
     const bool ha = p.contains("acceleration"), hb = p.contains("angular_acceleration");
@@ -249,7 +265,7 @@ SolveSpec parse_spec(const Json& j) {
                         "acceleration and angular_acceleration need velocity and angular_velocity on the "
                         "same pose");
       c.rate = fitting::TwistRate{read_vector3(p["acceleration"], ptr + "/acceleration"),
-                                  read_vector3(p["angular_acceleration"], ptr + "/angular_acceleration")};
+                                  angular("angular_acceleration")};
     }
     s.poses.push_back(c);
   }

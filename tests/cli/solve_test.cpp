@@ -87,7 +87,12 @@ TEST_F(SolveCommand, DefaultDegreeAndStdout) {
 
 TEST_F(SolveCommand, DegreesUnit) {
   json s = spec_of("example3");
-  for (auto& p : s["poses"]) p["angle"] = p["angle"].get<double>() * 180.0 / 3.14159265358979323846;
+  // Every angular quantity in degrees: angles and angular velocities.
+  for (auto& p : s["poses"]) {
+    p["angle"] = p["angle"].get<double>() * 180.0 / 3.14159265358979323846;
+    if (p.contains("angular_velocity"))
+      for (auto& w : p["angular_velocity"]) w = w.get<double>() * 180.0 / 3.14159265358979323846;
+  }
   s["angle_unit"] = "deg";
   const Result r = solve_json(s);
   ASSERT_EQ(r.status, 0) << r.err;

@@ -44,10 +44,92 @@ TEST(Spec, FieldsAreConvertedAsDocumented) {
   ASSERT_EQ(s.poses.size(), 2u);
   EXPECT_EQ(s.poses[1].t, 2.0);
   EXPECT_FALSE(s.poses[0].twist.has_value());
-  // Degrees become radians and the axis is normalized: 90° about x.
+  // Degrees become radians and the axis is normalized: 90° about x. The position (1, 2, 3) is the
+  // reference point's; 90° about x leaves the reference point (1, 0, 0) where it is, so the body
+  // origin goes to (0, 2, 3).
   const Pose<double> expected =
-      Pose<double>::from_position_axis_angle(V(1, 2, 3), V(1, 0, 0), std::numbers::pi / 2);
+      Pose<double>::from_position_axis_angle(V(0, 2, 3), V(1, 0, 0), std::numbers::pi / 2);
   for (int k = 0; k < 8; ++k) EXPECT_NEAR(s.poses[1].pose[k], expected[k], 1e-15) << k;
+  EXPECT_FALSE(s.sign_rule.has_value());
+}
+
+// Every angular quantity is in the spec's angle_unit: the same spec written in degrees and in
+// radians reads as the same constraints and solves to the same motion.
+TEST(Spec, AngleUnitAppliesToEveryAngularQuantity) {
+  const auto spec = [](double unit, const char* name) {
+    Json j = Json::parse(R"({"reference_point": [0.2, 0, 0.1], "poses": [
+      {"t": 0, "position": [0, 0, 0], "axis": [0, 0, 1], "angle": 0, "velocity": [1, 0, 0],
+       "angular_velocity": [0, 0, 0], "acceleration": [0, 0, 0], "angular_acceleration": [0, 0, 0]},
+      {"t": 1, "position": [1, 1, 0], "axis": [0, 1, 1], "angle": 0},
+      {"t": 2, "position": [2, 0, 1], "axis": [1, 0, 0], "angle": 0, "velocity": [1, 0, 0],
+       "angular_velocity": [0, 0, 0]}]})");
+    j["angle_unit"] = name;
+    j["poses"][0]["angular_velocity"] = {10 * unit, 0, -20 * unit};
+    j["poses"][0]["angular_acceleration"] = {0, 15 * unit, 5 * unit};
+    j["poses"][1]["angle"] = 75 * unit;
+    j["poses"][2]["angle"] = -40 * unit;
+    j["poses"][2]["angular_velocity"] = {0, 30 * unit, 0};
+    return j;
+  };
+  const double deg = std::numbers::pi / 180;
+  const g4motion::io::SolveSpec d = g4motion::io::parse_spec(spec(1, "deg"));
+  const g4motion::io::SolveSpec r = g4motion::io::parse_spec(spec(deg, "rad"));
+  ASSERT_EQ(d.poses.size(), r.poses.size());
+  for (std::size_t i = 0; i < d.poses.size(); ++i) {
+    for (int k = 0; k < 8; ++k) EXPECT_NEAR(d.poses[i].pose[k], r.poses[i].pose[k], 1e-15) << i;
+    ASSERT_EQ(d.poses[i].twist.has_value(), r.poses[i].twist.has_value());
+    if (d.poses[i].twist)
+      EXPECT_LT((d.poses[i].twist->angular_velocity - r.poses[i].twist->angular_velocity).norm(), 1e-15) << i;
+    if (d.poses[i].rate)
+      EXPECT_LT((d.poses[i].rate->angular_acceleration - r.poses[i].rate->angular_acceleration).norm(), 1e-15) << i;
+  }
+  EXPECT_NEAR(d.poses[0].twist->angular_velocity.z(), -20 * deg, 1e-16);  // 20°/t, not 20 rad/t
+  const g4motion::io::MotionFile md = g4motion::io::solve(d), mr = g4motion::io::solve(r);
+  EXPECT_EQ(md.degree, mr.degree);
+  ASSERT_EQ(md.control_poses.size(), mr.control_poses.size());
+  for (std::size_t i = 0; i < md.control_poses.size(); ++i)
+    for (int k = 0; k < 8; ++k) EXPECT_NEAR(md.control_poses[i][k], mr.control_poses[i][k], 1e-12) << i;
+}
+
+// "position" is the world position of the reference point: with the reference point off the body
+// origin, the solved motion puts that point at the given position; with it at the origin the pose
+// is R(a, γ)T(position), the paper's.
+TEST(Spec, PositionIsWhereTheReferencePointGoes) {
+  const Json j = Json::parse(R"({"angle_unit": "deg", "reference_point": [0, 0, 0.1], "poses": [
+    {"t": 0, "position": [0.5, 0, 0.3], "axis": [0, 1, 0], "angle": 60, "velocity": [0, 0, 1],
+     "angular_velocity": [0, 10, 0]},
+    {"t": 1, "position": [1, 0.5, 0.2], "axis": [1, 1, 0], "angle": -35},
+    {"t": 2, "position": [1.5, 0, 0], "axis": [0, 0, 1], "angle": 120, "velocity": [1, 0, 0],
+     "angular_velocity": [0, 0, 0]}]})");
+  const g4motion::io::SolveSpec s = g4motion::io::parse_spec(j);
+  const g4motion::io::MotionFile file = g4motion::io::solve(s);
+  const g4motion::BezierMotion<double> m(file.control_poses, file.t0, file.t1);
+  for (std::size_t i = 0; i < s.poses.size(); ++i) {
+    const V want(j["poses"][i]["position"][0].get<double>(), j["poses"][i]["position"][1].get<double>(),
+                 j["poses"][i]["position"][2].get<double>());
+    EXPECT_LT((s.poses[i].pose.transform_point(s.reference_point) - want).norm(), 1e-15) << i;
+    EXPECT_LT((m.evaluate(s.poses[i].t).transform_point(s.reference_point) - want).norm(), 1e-12) << i;
+  }
+  // 60° about y takes (0, 0, 0.1) to 0.1·(sin 60°, 0, cos 60°): the body origin is below it.
+  const V origin = s.poses[0].pose.transform_point(V::Zero());
+  EXPECT_LT((origin - V(0.5 - 0.1 * std::sqrt(3.0) / 2, 0, 0.3 - 0.05)).norm(), 1e-15);
+  // The reference point at the origin: the paper's pose, bit for bit.
+  Json at_origin = j;
+  at_origin["reference_point"] = {0, 0, 0};
+  const g4motion::io::SolveSpec o = g4motion::io::parse_spec(at_origin);
+  EXPECT_EQ(o.poses[0].pose, Pose<double>::from_position_axis_angle(V(0.5, 0, 0.3), V(0, 1, 0), std::numbers::pi / 3));
+}
+
+TEST(Spec, SignRuleIsReadByName) {
+  Json j = two_poses();
+  j["sign_rule"] = "least_energy";
+  EXPECT_EQ(g4motion::io::parse_spec(j).sign_rule, g4motion::fitting::PoseSignRule::least_energy);
+  j["sign_rule"] = "continuous";
+  EXPECT_EQ(g4motion::io::parse_spec(j).sign_rule, g4motion::fitting::PoseSignRule::continuous);
+  for (const Json bad : {Json("shortest"), Json(1)}) {
+    j["sign_rule"] = bad;
+    EXPECT_EQ(pointer_of_error(j), "/sign_rule");
+  }
 }
 
 TEST(Spec, DegreeOneBezierSolvesThroughBothPoses) {
