@@ -197,6 +197,7 @@ int run_compare(const Args& args, std::ostream& out, std::ostream& err) {
           }
         }
       }
+      info.sign_rule = experiments::sign_rules_of(problems);
       const Progress progress(err);
       std::vector<experiments::ProblemResult> results =
           experiments::compare_problems(problems, methods, options, threads, std::cref(progress));

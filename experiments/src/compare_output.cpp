@@ -242,6 +242,17 @@ io::Json profiles_json(const std::vector<ProblemResult>& problems) {
   return out;
 }
 
+io::Json sign_rules_of(const std::vector<fitting::CompareProblem>& problems) {
+  const fitting::PoseSignRule first =
+      problems.empty() ? fitting::PoseSignRule::least_energy : problems.front().sign_rule;
+  const bool same = std::all_of(problems.begin(), problems.end(),
+                                [&](const fitting::CompareProblem& p) { return p.sign_rule == first; });
+  if (same) return fitting::sign_rule_name(first);
+  io::Json out = io::Json::object();
+  for (const fitting::CompareProblem& p : problems) out[p.name] = fitting::sign_rule_name(p.sign_rule);
+  return out;
+}
+
 io::Json run_info_json(const RunInfo& info) {
   io::Json j{{"kind", info.kind}, {"methods", info.methods}};
   // The roles of the run's methods (methods.hpp), for the figures script.
@@ -259,6 +270,7 @@ io::Json run_info_json(const RunInfo& info) {
     j["seed"] = info.seed;
     j["shards"] = info.shards;
   }
+  if (!info.sign_rule.is_null()) j["sign_rule"] = info.sign_rule;
   return j;
 }
 
@@ -292,6 +304,17 @@ RunInfo read_run_info(const std::string& dir) {
   } else if (info.kind != "specs") {
     throw bad("/kind", "expected \"specs\" or \"suite\"");
   }
+  if (j.contains("sign_rule")) {
+    const io::Json& r = j["sign_rule"];
+    const auto known = [](const io::Json& x) {
+      return x.is_string() && fitting::sign_rule_of_name(x.get<std::string>()).has_value();
+    };
+    bool ok = known(r) || r.is_object();
+    if (r.is_object())
+      for (const auto& item : r.items()) ok = ok && known(item.value());
+    if (!ok) throw bad("/sign_rule", "expected a sign rule name or an object of problem names to sign rules");
+    info.sign_rule = r;
+  }
   return info;
 }
 
@@ -312,6 +335,11 @@ CompareRun merge_run_directories(const std::vector<std::string>& dirs) {
       throw io::InputError(dirs[d] + "/run.json",
                            "a different run from " + dirs[0] +
                                " (kind, methods, suite size and seed must agree)");
+    } else if (info.sign_rule != run.info.sign_rule) {
+      // One rule for every problem must agree; rules per problem are merged.
+      if (!info.sign_rule.is_object() || !run.info.sign_rule.is_object())
+        throw io::InputError(dirs[d] + "/run.json", "a different sign_rule from " + dirs[0]);
+      run.info.sign_rule.update(info.sign_rule);
     }
     for (const std::string& k : info.shards)
       if (std::find(run.info.shards.begin(), run.info.shards.end(), k) != run.info.shards.end())

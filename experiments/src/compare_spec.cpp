@@ -22,6 +22,7 @@ CompareProblem problem_from_spec(const io::SolveSpec& spec, const std::string& n
   p.problem.poses = spec.poses;
   p.problem.reference_point = spec.reference_point;
   p.body = io::body_or_default(spec);
+  if (spec.sign_rule) p.sign_rule = *spec.sign_rule;
   return p;
 }
 

@@ -578,7 +578,9 @@ Json reproduce_example(const Json& e, const std::string& ptr) {
   CompareOptions compare_options;
   compare_options.profiles = true;
   compare_options.profile_samples = kPathPlotSamples;
-  const CompareProblem problem = problem_from_spec(spec, ptr.substr(ptr.rfind('/') + 1));
+  CompareProblem problem = problem_from_spec(spec, ptr.substr(ptr.rfind('/') + 1));
+  // The paper's signs: its additive motions are built from the poses as printed (sign_rule.hpp).
+  problem.sign_rule = fitting::PoseSignRule::given;
   const ProblemResult compared = compare_problem(problem, all_methods, compare_options);
   out["body"] = body_json(problem.body);
   Json methods = Json::object();

@@ -22,7 +22,7 @@ Method belta_kumar_method() {
           // Its inertia-weighted projection depends on the body, which mapping control poses
           // cannot carry: only a rebuild says whether it follows a frame change.
           .roles = {MethodRole::rebuild_for_frame_changes, MethodRole::paper_comparison},
-          .properties = {meets_constraints, world_invariant, body_invariant}};
+          .properties = {meets_constraints, world_invariant, body_invariant, sign_invariant}};
 }
 
 }  // namespace g4motion::fitting::methods

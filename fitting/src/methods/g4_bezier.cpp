@@ -4,10 +4,18 @@
 
 namespace g4motion::fitting::methods {
 
-BezierMotion<double> g4_bezier_motion(const CompareProblem& p) {
+namespace {
+
+BezierMotion<double> bezier_of(const MotionProblem& q) {
   BezierOptions opt;
-  opt.reference_point = p.problem.reference_point;
-  return interpolate_bezier(p.problem.poses, opt);
+  opt.reference_point = q.reference_point;
+  return interpolate_bezier(q.poses, opt);
+}
+
+}  // namespace
+
+BezierMotion<double> g4_bezier_motion(const CompareProblem& p) {
+  return bezier_of(signed_problem(p, bezier_of));
 }
 
 Method g4_bezier_method() {
@@ -20,7 +28,7 @@ Method g4_bezier_method() {
                 return MethodOutput{g4_bezier_motion(p), {}};
               },
           .roles = {MethodRole::path_reference},
-          .properties = {meets_constraints, world_invariant, body_invariant}};
+          .properties = {meets_constraints, world_invariant, body_invariant, sign_invariant}};
 }
 
 }  // namespace g4motion::fitting::methods

@@ -7,17 +7,25 @@
 
 namespace g4motion::fitting::methods {
 
-BSplineMotion<double> g4_bspline_motion(const CompareProblem& p) {
+namespace {
+
+BSplineMotion<double> bspline_of(const MotionProblem& q) {
   // Ends without a twist get the shared rule (problem.hpp).
-  std::vector<PoseConstraint> c = p.problem.poses;
+  std::vector<PoseConstraint> c = q.poses;
   if (!c.empty() && (!c.front().twist || !c.back().twist)) {
-    const auto filled = with_twists(p.problem);
+    const auto filled = with_twists(q);
     if (!c.front().twist) c.front().twist = filled.front().twist;
     if (!c.back().twist) c.back().twist = filled.back().twist;
   }
   BSplineOptions opt;
-  opt.reference_point = p.problem.reference_point;
+  opt.reference_point = q.reference_point;
   return interpolate_bspline(c, opt);
+}
+
+}  // namespace
+
+BSplineMotion<double> g4_bspline_motion(const CompareProblem& p) {
+  return bspline_of(signed_problem(p, bspline_of));
 }
 
 Method g4_bspline_method() {
@@ -30,7 +38,7 @@ Method g4_bspline_method() {
                 return MethodOutput{g4_bspline_motion(p), {}};
               },
           .roles = {},
-          .properties = {meets_constraints, world_invariant, body_invariant}};
+          .properties = {meets_constraints, world_invariant, body_invariant, sign_invariant}};
 }
 
 }  // namespace g4motion::fitting::methods

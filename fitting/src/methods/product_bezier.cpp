@@ -18,7 +18,7 @@ Method product_bezier_method() {
                 return MethodOutput{product_bezier_motion(p), {}};
               },
           .roles = {},
-          .properties = {meets_constraints, world_invariant, body_invariant}};
+          .properties = {meets_constraints, world_invariant, body_invariant, sign_invariant}};
 }
 
 }  // namespace g4motion::fitting::methods

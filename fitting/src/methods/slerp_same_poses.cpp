@@ -19,7 +19,7 @@ Method slerp_same_poses_method() {
                 return MethodOutput{slerp_same_poses_motion(p), {}};
               },
           .roles = {},
-          .properties = {world_invariant, body_invariant}};
+          .properties = {world_invariant, body_invariant, sign_invariant}};
 }
 
 }  // namespace g4motion::fitting::methods

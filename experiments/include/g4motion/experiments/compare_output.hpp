@@ -25,7 +25,15 @@ struct RunInfo {
   std::size_t n = 0;
   std::uint64_t seed = 0;
   std::vector<std::string> shards;
+  /// run.json's "sign_rule": the rule (fitting/sign_rule.hpp) with which every problem's
+  /// sign-dependent methods signed its poses — a name, or an object {problem: rule} when the
+  /// problems differ (sign_rules_of); null: not recorded.
+  io::Json sign_rule;
 };
+
+/// The problems' sign rules as run.json records them: the name when all share one (or there are
+/// none), else an object {problem: name}.
+io::Json sign_rules_of(const std::vector<fitting::CompareProblem>& problems);
 
 /// The rows of a run, problem after problem, and how it was run.
 struct CompareRun {
