@@ -88,6 +88,7 @@ TEST_F(CompareCommand, SpecsWriteTheResults) {
   EXPECT_EQ(prof["problems"].size(), 2u);
   const json info = json::parse(read(out / "run.json"));
   EXPECT_EQ(info["kind"], "specs");
+  EXPECT_EQ(info["sign_rule"], "least_energy");  // neither spec sets one: the comparison's default
   EXPECT_NE(read(out / "summary.md").find("| g4_bezier | 2 | 0 | **✓** |"), std::string::npos);
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_FALSE(e.path().filename().string().starts_with(".compare-staging-"));

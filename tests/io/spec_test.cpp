@@ -78,10 +78,12 @@ TEST(Spec, AngleUnitAppliesToEveryAngularQuantity) {
   for (std::size_t i = 0; i < d.poses.size(); ++i) {
     for (int k = 0; k < 8; ++k) EXPECT_NEAR(d.poses[i].pose[k], r.poses[i].pose[k], 1e-15) << i;
     ASSERT_EQ(d.poses[i].twist.has_value(), r.poses[i].twist.has_value());
-    if (d.poses[i].twist)
+    if (d.poses[i].twist) {
       EXPECT_LT((d.poses[i].twist->angular_velocity - r.poses[i].twist->angular_velocity).norm(), 1e-15) << i;
-    if (d.poses[i].rate)
+    }
+    if (d.poses[i].rate) {
       EXPECT_LT((d.poses[i].rate->angular_acceleration - r.poses[i].rate->angular_acceleration).norm(), 1e-15) << i;
+    }
   }
   EXPECT_NEAR(d.poses[0].twist->angular_velocity.z(), -20 * deg, 1e-16);  // 20°/t, not 20 rad/t
   const g4motion::io::MotionFile md = g4motion::io::solve(d), mr = g4motion::io::solve(r);
@@ -126,7 +128,7 @@ TEST(Spec, SignRuleIsReadByName) {
   EXPECT_EQ(g4motion::io::parse_spec(j).sign_rule, g4motion::fitting::PoseSignRule::least_energy);
   j["sign_rule"] = "continuous";
   EXPECT_EQ(g4motion::io::parse_spec(j).sign_rule, g4motion::fitting::PoseSignRule::continuous);
-  for (const Json bad : {Json("shortest"), Json(1)}) {
+  for (const Json& bad : {Json("shortest"), Json(1)}) {
     j["sign_rule"] = bad;
     EXPECT_EQ(pointer_of_error(j), "/sign_rule");
   }
