@@ -367,7 +367,11 @@ TEST(Reproduction, AUsersExampleGetsNoClaimAboutThePaperAndItsOwnAngleUnit) {
   Json mine = example_solve_spec(ex1);
   mine["angle_unit"] = "deg";
   constexpr double kPi = 3.14159265358979323846;
-  for (Json& p : mine["poses"]) p["angle"] = p["angle"].get<double>() * 180 / kPi;
+  for (Json& p : mine["poses"]) {
+    p["angle"] = p["angle"].get<double>() * 180 / kPi;  // every angular quantity in degrees
+    if (p.contains("angular_velocity"))
+      for (Json& w : p["angular_velocity"]) w = w.get<double>() * 180 / kPi;
+  }
   const Json doc = {{"examples", {{"mine", mine}}}};
   const ReproductionResult r = reproduce_examples(doc, "mine.json");
   const Json& e = r.results["examples"]["mine"];

@@ -171,7 +171,8 @@ TEST(Spec, ErrorsNameTheFieldAndCarryTheirStatus) {
   Json j = two_poses();
   j["poses"][0]["velocity"] = {0, 0, 0};
   EXPECT_EQ(pointer_of_error(j), "/poses/0/angular_velocity");
-  j["poses"][0]["angular_velocity"] = {100, 0, 0};  // far beyond the feasibility bound 2n/(t1 − t0)
+  // 6000°/t ≈ 105 rad/t (the spec is in degrees): far beyond the feasibility bound 2n/(t1 − t0).
+  j["poses"][0]["angular_velocity"] = {6000, 0, 0};
   j["degree"] = 2;
   try {
     (void)g4motion::io::solve(g4motion::io::parse_spec(j));
