@@ -24,12 +24,15 @@ double max_abs(const g4motion::Pose<double>& x) {
 
 namespace g4motion::fitting {
 
+using F = ConstraintError::Field;
+
 std::vector<double> bspline_interpolation_knots(std::span<const double> t, std::span<const int> conditions,
                                                 int d) {
   using K = ConstraintError::Kind;
   const std::size_t n_data = t.size();
   if (conditions.size() != n_data)
-    throw ConstraintError(K::invalid, "bspline_interpolation_knots: parameter and condition counts differ");
+    throw ConstraintError(K::invalid, "bspline_interpolation_knots: parameter and condition counts differ", {},
+                          F::knots);
   if (n_data < 2) throw ConstraintError(K::invalid, "at least two poses are required");
   std::size_t total = 0;  // M, the number of conditions = of control poses
   for (std::size_t k = 0; k < n_data; ++k) {
@@ -37,14 +40,15 @@ std::vector<double> bspline_interpolation_knots(std::span<const double> t, std::
       throw ConstraintError(K::invalid,
                             at(k) + ": the number of conditions at a pose must be 1 (pose), 2 (and "
                                     "velocity) or 3 (and acceleration)",
-                            k);
+                            k, F::knots);
     total += static_cast<std::size_t>(conditions[k]);
   }
   if (d < 1 || total < static_cast<std::size_t>(d) + 1)
     throw ConstraintError(K::invalid, "a degree-" + std::to_string(d) + " B-spline needs at least " +
                                           std::to_string(std::max(d, 1) + 1) +
                                           " conditions (poses, velocities and accelerations); there are " +
-                                          std::to_string(total));
+                                          std::to_string(total),
+                          {}, F::degree);
   // The inner list L_1..L_{M−2}: each t_k repeated conditions[k] times, without the first copy of
   // t_0 and the last copy of t_{N−1}.
   std::vector<double> inner;
@@ -77,7 +81,8 @@ std::vector<double> bspline_interpolation_knots(std::span<const double> t, int d
   if (d < 1 || n_data < 2 || n_data < d - 1)
     throw ConstraintError(ConstraintError::Kind::invalid,
                           "a degree-" + std::to_string(d) + " B-spline with end velocities needs at least " +
-                              std::to_string(std::max(2, d - 1)) + " poses");
+                              std::to_string(std::max(2, d - 1)) + " poses",
+                          {}, F::degree);
   std::vector<int> conditions(t.size(), 1);
   conditions.front() = conditions.back() = 2;
   return bspline_interpolation_knots(t, conditions, d);
@@ -168,9 +173,9 @@ BSplineMotion<double> interpolate(std::span<const double> t, PoseOf pose_of, con
   const std::size_t n_data = t.size();
   if (n_data < 2) throw ConstraintError(K::invalid, "at least two poses are required");
   for (std::size_t i = 0; i < n_data; ++i) {
-    if (!std::isfinite(t[i])) throw ConstraintError(K::invalid, at(i) + ": t is not finite", i);
+    if (!std::isfinite(t[i])) throw ConstraintError(K::invalid, at(i) + ": t is not finite", i, F::t);
     if (i > 0 && !(t[i] > t[i - 1]))
-      throw ConstraintError(K::invalid, at(i) + ": t must be strictly increasing", i);
+      throw ConstraintError(K::invalid, at(i) + ": t must be strictly increasing", i, F::t);
   }
   const Twist& start = *cond.start;
   const Twist& end = *cond.end;
@@ -240,19 +245,22 @@ BSplineMotion<double> interpolate(std::span<const double> t, PoseOf pose_of, con
     return true;
   };
   int d = options.degree.value_or(3);
-  if (d < 3) throw ConstraintError(K::invalid, "a B-spline motion needs degree at least 3");
+  if (d < 3) throw ConstraintError(K::invalid, "a B-spline motion needs degree at least 3", {}, F::degree);
   if (d > kMaxDegree)
     throw ConstraintError(K::unsupported, "degree " + std::to_string(d) + " exceeds the maximum " +
-                                              std::to_string(kMaxDegree));
+                                              std::to_string(kMaxDegree),
+                          {}, F::degree);
   if (total < static_cast<std::size_t>(d) + 1) {
     if (!extended)
       throw ConstraintError(K::degree_too_small,
                             "a degree-" + std::to_string(d) + " B-spline with end velocities needs at least " +
-                                std::to_string(d - 1) + " poses");
+                                std::to_string(d - 1) + " poses",
+                            {}, F::degree);
     throw ConstraintError(K::degree_too_small,
                           "a degree-" + std::to_string(d) + " B-spline needs at least " + std::to_string(d + 1) +
                               " conditions (one per pose, velocity and acceleration); these constraints give " +
-                              std::to_string(total) + ": lower the degree or add poses");
+                              std::to_string(total) + ": lower the degree or add poses",
+                          {}, F::degree);
   }
   std::vector<double> knots;  // of degree d
   if (!options.degree) {
@@ -280,7 +288,7 @@ BSplineMotion<double> interpolate(std::span<const double> t, PoseOf pose_of, con
                                 " B-spline (Theorem 5.1); no degree 3.." + std::to_string(largest) +
                                 " works with these parameters: space the first/last parameters "
                                 "further apart, or use a Bezier motion",
-                            far ? n_data - 1 : 0);
+                            far ? n_data - 1 : 0, F::angular_velocity);
     }
   };
   cp[1] = end_pose(false);
@@ -300,7 +308,7 @@ BSplineMotion<double> interpolate(std::span<const double> t, PoseOf pose_of, con
                 (options.degree ? "raise the degree, " : "no degree 3.." + std::to_string(largest) + " works; ") +
                 "space the " + (far ? "last" : "first") + " parameters further apart, or lower the "
                 "acceleration",
-            far ? n_data - 1 : 0, 0, true);
+            far ? n_data - 1 : 0, F::angular_acceleration);
       }
     };
     if (cond.start_rate) cp[2] = accelerated(false);
@@ -422,7 +430,7 @@ BSplineMotion<double> interpolate_bspline(std::span<const double> t, std::span<c
                                           const Twist& start, const Twist& end,
                                           const BSplineOptions& options) {
   if (t.size() != poses.size())
-    throw ConstraintError(K::invalid, "interpolate_bspline: parameter and pose counts differ");
+    throw ConstraintError(K::invalid, "interpolate_bspline: parameter and pose counts differ", {}, F::constraints);
   Conditions cond;
   cond.start = &start;
   cond.end = &end;
@@ -433,17 +441,17 @@ BSplineMotion<double> interpolate_bspline(std::span<const PoseConstraint> c,
                                           const BSplineOptions& options) {
   validate_constraints(c);
   if (!c.front().twist || !c.back().twist)
-    throw ConstraintError(K::unsupported,
+    throw ConstraintError(K::invalid,
                           "a B-spline motion needs velocity and angular_velocity at the first and "
                           "last poses",
-                          c.front().twist ? c.size() - 1 : 0);
+                          c.front().twist ? c.size() - 1 : 0, F::velocity);
   // (validate_constraints refuses an acceleration without a twist, or not finite.)
   for (std::size_t i = 1; i + 1 < c.size(); ++i)
     if (c[i].rate)
       throw ConstraintError(K::unsupported,
                             at(i) + ": accelerations at interior poses are not supported for B-spline "
                                     "motions (only the first and last poses take accelerations)",
-                            i, 0, true);
+                            i, F::acceleration);
   std::vector<double> t;
   t.reserve(c.size());
   for (const auto& k : c) t.push_back(k.t);

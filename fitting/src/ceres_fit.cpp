@@ -298,7 +298,7 @@ EnergyFitResult fit_bezier_energy(std::span<const PoseConstraint> constraints,
           "constraint " + std::to_string(i) +
               ": the energy fit varies the Theorem 5.1 family only; accelerations are not "
               "among its constraints",
-          i);
+          i, ConstraintError::Field::acceleration);
   const BezierMotion<double> closed = interpolate_bezier(constraints, options);
   EnergySetup s;
   validate_constraints(constraints);

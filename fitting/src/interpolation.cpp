@@ -12,6 +12,8 @@ namespace g4motion::fitting {
 
 namespace {
 
+using F = ConstraintError::Field;
+
 bool finite3(const Vector3<double>& v) { return v.allFinite(); }
 
 std::string at(std::size_t i) { return "constraint " + std::to_string(i); }
@@ -25,22 +27,23 @@ void validate_constraints(std::span<const PoseConstraint> c) {
   using K = ConstraintError::Kind;
   if (c.size() < 2) throw ConstraintError(K::invalid, "at least two poses are required");
   for (std::size_t i = 0; i < c.size(); ++i) {
-    if (!std::isfinite(c[i].t)) throw ConstraintError(K::invalid, at(i) + ": t is not finite", i);
+    if (!std::isfinite(c[i].t))
+      throw ConstraintError(K::invalid, at(i) + ": t is not finite", i, F::t);
     if (i > 0 && !(c[i].t > c[i - 1].t))
-      throw ConstraintError(K::invalid, at(i) + ": t must be strictly increasing", i);
+      throw ConstraintError(K::invalid, at(i) + ": t must be strictly increasing", i, F::t);
     if (!c[i].pose.is_finite())
-      throw ConstraintError(K::invalid, at(i) + ": pose is not finite", i);
+      throw ConstraintError(K::invalid, at(i) + ": pose is not finite", i, F::pose);
     if (!(c[i].pose.norm().scalar > 0))
-      throw ConstraintError(K::invalid, at(i) + ": pose has zero weight", i);
+      throw ConstraintError(K::invalid, at(i) + ": pose has zero weight", i, F::pose);
     if (c[i].twist && !(finite3(c[i].twist->velocity) && finite3(c[i].twist->angular_velocity)))
-      throw ConstraintError(K::invalid, at(i) + ": velocity is not finite", i);
+      throw ConstraintError(K::invalid, at(i) + ": velocity is not finite", i, F::velocity);
     if (c[i].rate && !c[i].twist)
       throw ConstraintError(K::invalid,
-                            at(i) + ": an acceleration needs the velocities at the same pose", i, 0,
-                            true);
+                            at(i) + ": an acceleration needs the velocities at the same pose", i,
+                            F::acceleration);
     if (c[i].rate &&
         !(finite3(c[i].rate->acceleration) && finite3(c[i].rate->angular_acceleration)))
-      throw ConstraintError(K::invalid, at(i) + ": acceleration is not finite", i, 0, true);
+      throw ConstraintError(K::invalid, at(i) + ": acceleration is not finite", i, F::acceleration);
   }
 }
 
@@ -132,12 +135,20 @@ BezierLayout bezier_layout(std::span<const PoseConstraint> c, int n,
                            const Vector3<double>& reference_point) {
   using K = ConstraintError::Kind;
   const int counted = counted_bezier_degree(c);
-  if (n < counted)
-    throw ConstraintError(K::degree_too_small,
-                          "degree " + std::to_string(n) + " is too small for the constraints: " +
-                              std::to_string(counted + 1) + " control poses (degree " +
-                              std::to_string(counted) + ") are needed",
-                          {}, counted);
+  if (n < counted) {
+    // With accelerations, say how they count (counted_bezier_degree).
+    const bool rates =
+        std::any_of(c.begin(), c.end(), [](const PoseConstraint& k) { return k.rate.has_value(); });
+    throw ConstraintError(
+        K::degree_too_small,
+        "degree " + std::to_string(n) +
+            " is too small for the constraints: " + std::to_string(counted + 1) +
+            " control poses (degree " + std::to_string(counted) + ") are needed" +
+            (rates ? " (each pose counts one control pose, its velocities one more and its "
+                     "accelerations one more)"
+                   : ""),
+        {}, F::degree, counted);
+  }
   if (n > kMaxDegree)
     throw std::invalid_argument("degree " + std::to_string(n) + " exceeds the largest degree " +
                                 std::to_string(kMaxDegree));
@@ -219,8 +230,7 @@ BezierLayout bezier_layout(std::span<const PoseConstraint> c, int n,
     throw ConstraintError(K::singular,
                           "the interior constraints are not independent at this degree (the "
                           "linear system for the interior control poses is singular)");
-  const Eigen::MatrixXd pinv = svd.matrixV().leftCols(r) *
-                               sv.head(r).cwiseInverse().asDiagonal() *
+  const Eigen::MatrixXd pinv = svd.matrixV().leftCols(r) * sv.head(r).cwiseInverse().asDiagonal() *
                                svd.matrixU().transpose();
   L.from_rhs = pinv;
   L.from_known = -pinv * ak;
@@ -287,7 +297,8 @@ BezierMotion<double> interpolate_bezier(std::span<const PoseConstraint> input,
   if (n > kMaxDegree)
     throw ConstraintError(K::unsupported,
                           "degree " + std::to_string(n) + " exceeds the maximum supported degree " +
-                              std::to_string(kMaxDegree));
+                              std::to_string(kMaxDegree),
+                          {}, options.degree ? F::degree : F::constraints);
   const BezierLayout L = bezier_layout(c, n, options.reference_point);
   const double rate = bezier_end_rate(n, L.t0, L.t1);
   const Vector3<double>& p = options.reference_point;
@@ -312,7 +323,7 @@ BezierMotion<double> interpolate_bezier(std::span<const PoseConstraint> input,
               " angular velocity |Omega| = " + detail::short_number(e.omega_norm()) +
               " needs |Omega| < 2n/(t1 - t0) = " + detail::short_number(2 * rate) +
               " (Theorem 5.1, sin beta0 = |Omega|/2n < 1)" + ": " + remedy,
-          index, std::max(need, minimal));
+          index, F::angular_velocity, std::max(need, minimal));
     }
   };
   // The end control poses outwards in: S0, S1 (Theorem 5.1), S2 (end_construction.hpp, past
@@ -344,7 +355,7 @@ BezierMotion<double> interpolate_bezier(std::span<const PoseConstraint> input,
             std::string(far ? "end" : "start") +
                 " acceleration: the control pose it needs overflows (the accelerations are "
                 "too large for the numbers)",
-            far ? c.size() - 1 : 0, minimal, true);
+            far ? c.size() - 1 : 0, F::angular_acceleration, minimal);
       return s2;
     } catch (const InfeasibleSecondEndError& e) {
       int need = 0;
@@ -354,13 +365,13 @@ BezierMotion<double> interpolate_bezier(std::span<const PoseConstraint> input,
                                           : "no degree up to " + std::to_string(kMaxDegree) +
                                                 " meets it: lower the acceleration or angular "
                                                 "acceleration, or lengthen the parameter domain";
-      throw ConstraintError(K::infeasible,
-                            std::string(far ? "end" : "start") +
-                                " acceleration and angular acceleration need " +
-                                "|B_r| < 1 (the rotational part of S0^-1 S2) but it is " +
-                                detail::short_number(e.rotation_norm()) + " at degree " +
-                                std::to_string(n) + ": " + remedy,
-                            far ? c.size() - 1 : 0, std::max(need, minimal), true);
+      throw ConstraintError(
+          K::infeasible,
+          std::string(far ? "end" : "start") + " acceleration and angular acceleration need " +
+              "|B_r| < 1 (the rotational part of S0^-1 S2) but it is " +
+              detail::short_number(e.rotation_norm()) + " at degree " + std::to_string(n) + ": " +
+              remedy,
+          far ? c.size() - 1 : 0, F::angular_acceleration, need > 0 ? std::max(need, minimal) : 0);
     }
   };
   if (L.start_rate) poses[2] = second_pose(false);

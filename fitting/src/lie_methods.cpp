@@ -34,7 +34,7 @@ std::vector<PoseConstraint> prepared(const MotionProblem& problem) {
                                 std::to_string(lie_cubic_max_angular_speed(h)) +
                                 " (the end step of a cubic Lie-group segment would turn through "
                                 "2 pi or more)",
-                            k);
+                            k, ConstraintError::Field::angular_velocity);
   }
   return c;
 }

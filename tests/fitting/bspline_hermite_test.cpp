@@ -445,11 +445,17 @@ TEST(BSplineHermite, TheBSplinesOwnRefusals) {
   opt.degree = 3;
   auto [kc, mc] = kind_of(c, opt);
   EXPECT_EQ(kc, Kind::singular) << mc;
-  // A B-spline end still needs its velocity.
+  // A B-spline end still needs its velocity: invalid input at that end's velocity.
   c = random_problem(rng, 4, 0.0);
   c.front().twist.reset();
-  auto [ke, me] = kind_of(c, BSplineOptions{});
-  EXPECT_EQ(ke, Kind::unsupported) << me;
+  try {
+    interpolate_bspline(c, BSplineOptions{});
+    ADD_FAILURE() << "a B-spline without its start velocity was accepted";
+  } catch (const ConstraintError& e) {
+    EXPECT_EQ(e.kind(), Kind::invalid) << e.what();
+    EXPECT_EQ(e.index(), std::optional<std::size_t>(0)) << e.what();
+    EXPECT_EQ(e.field(), ConstraintError::Field::velocity) << e.what();
+  }
 }
 
 }  // namespace

@@ -74,7 +74,10 @@ struct PoseConstraint {
 
 enum class SignRule { as_given, continuous };
 
-/// Why a set of constraints was refused.
+/// Why a set of constraints was refused: the kind, the constraint (an index into the constraints)
+/// and the quantity of it that is at fault, and for degree_too_small and infeasible the smallest
+/// degree that works. The data locate the error without reading the message: the command line
+/// and the Python module make their JSON pointers from index() and field() (app/spec_errors.hpp).
 class ConstraintError : public std::runtime_error {
  public:
   enum class Kind {
@@ -84,28 +87,44 @@ class ConstraintError : public std::runtime_error {
     unsupported,        ///< e.g. an interior acceleration for a B-spline
     singular,           ///< the linear system for the interior control poses is singular
   };
+  /// The quantity at fault: of the constraint index() when it is set, else of the problem.
+  enum class Field {
+    constraints,           ///< the constraint as a whole (all of them without an index)
+    t,                     ///< its parameter
+    pose,                  ///< its pose
+    velocity,              ///< its velocity (Twist::velocity), or the twist as a whole
+    angular_velocity,      ///< its angular velocity (Twist::angular_velocity)
+    acceleration,          ///< its acceleration (TwistRate::acceleration), or the rate as a whole
+    angular_acceleration,  ///< its angular acceleration (TwistRate::angular_acceleration)
+    degree,                ///< the degree asked for (or the default one)
+    knots,                 ///< the knot vector made from the parameters
+  };
   ConstraintError(Kind kind, const std::string& what, std::optional<std::size_t> index = {},
-                  int suggested_degree = 0, bool about_acceleration = false)
+                  Field field = Field::constraints, int suggested_degree = 0)
       : std::runtime_error(what),
         kind_(kind),
         index_(index),
-        suggested_degree_(suggested_degree),
-        about_acceleration_(about_acceleration) {}
+        field_(field),
+        suggested_degree_(suggested_degree) {}
   Kind kind() const { return kind_; }
   /// The constraint the error is about, if any.
   std::optional<std::size_t> index() const { return index_; }
-  /// For degree_too_small and infeasible: the smallest degree that works.
+  /// The quantity at fault (of index() when set).
+  Field field() const { return field_; }
+  /// For degree_too_small and infeasible: the smallest degree that works; 0 when none is known.
   int suggested_degree() const { return suggested_degree_; }
   /// Whether the error is about the constraint's accelerations (TwistRate) rather than its pose
   /// or velocities: e.g. no unit S2 at this degree, or an interior acceleration a B-spline cannot
   /// take.
-  bool about_acceleration() const { return about_acceleration_; }
+  bool about_acceleration() const {
+    return field_ == Field::acceleration || field_ == Field::angular_acceleration;
+  }
 
  private:
   Kind kind_;
   std::optional<std::size_t> index_;
+  Field field_;
   int suggested_degree_;
-  bool about_acceleration_;
 };
 
 /// What the Bézier and the B-spline interpolation both take (BezierOptions, BSplineOptions).
@@ -201,7 +220,7 @@ BSplineMotion<double> interpolate_bspline(std::span<const double> t,
                                           const Twist& end, const BSplineOptions& options = {});
 
 /// The same from constraints (see the section comment): the first and last must carry twists
-/// (else ConstraintError::Kind::unsupported at that end); any interior pose may carry one; the
+/// (else ConstraintError::Kind::invalid at that end's velocity); any interior pose may carry one; the
 /// first and last may carry accelerations (TwistRate). Throws ConstraintError: unsupported for an
 /// acceleration at an interior pose (only the ends take accelerations); invalid for an
 /// acceleration without a twist or not finite; degree_too_small when there are fewer than d + 1
