@@ -20,7 +20,7 @@ if(TARGET g4motion_fitting)
 endif()
 if(TARGET g4motion_io)
   set(G4MOTION_HAVE_IO ON)
-  list(APPEND G4MOTION_EXPORTED_LAYERS io)
+  list(APPEND G4MOTION_EXPORTED_LAYERS calc io app)
 endif()
 
 install(EXPORT g4motionTargets NAMESPACE g4motion:: FILE g4motionTargets.cmake

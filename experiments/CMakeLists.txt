@@ -8,7 +8,7 @@ if(G4MOTION_BUILD_CLI)
   if(_experiments_srcs)
     add_library(g4motion_experiments STATIC ${_experiments_srcs})
     target_include_directories(g4motion_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-    target_link_libraries(g4motion_experiments PUBLIC g4motion::io PRIVATE fmt::fmt)
+    target_link_libraries(g4motion_experiments PUBLIC g4motion::app PRIVATE fmt::fmt)
     # Where the figures scripts are found from any working directory (find_script): installed
     # beside the executable (share/g4motion/scripts) or in the source tree it was built from.
     target_compile_definitions(g4motion_experiments PRIVATE
@@ -23,7 +23,7 @@ if(G4MOTION_BUILD_CLI)
   file(GLOB _cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
   add_library(g4motion_cli STATIC ${_cli_srcs})
   target_include_directories(g4motion_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-  target_link_libraries(g4motion_cli PUBLIC g4motion::io nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt)
+  target_link_libraries(g4motion_cli PUBLIC g4motion::app nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt)
   if(TARGET g4motion_experiments)
     target_link_libraries(g4motion_cli PUBLIC g4motion::experiments)
   endif()

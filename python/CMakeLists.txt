@@ -52,7 +52,7 @@ pybind11_add_module(g4motion_python MODULE src/module.cpp)
 set_target_properties(g4motion_python PROPERTIES
   OUTPUT_NAME _g4motion
   LIBRARY_OUTPUT_DIRECTORY ${G4MOTION_PYTHON_PACKAGE_DIR})
-target_link_libraries(g4motion_python PRIVATE g4motion::io g4motion::fitting g4motion::motion
+target_link_libraries(g4motion_python PRIVATE g4motion::app g4motion::io g4motion::fitting g4motion::motion
                                               g4motion::algebra g4motion::options)
 # The comparison methods of `g4motion compare` (issue 8) come from g4motion::experiments, which is
 # built with the command line (G4MOTION_BUILD_CLI); without it the module has no methods(),

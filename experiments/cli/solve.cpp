@@ -12,6 +12,7 @@
 
 #include "command.hpp"
 #include "g4motion/io/files.hpp"
+#include "g4motion/app/solve.hpp"
 #include "g4motion/io/spec.hpp"
 
 namespace g4motion::cli {
@@ -41,7 +42,7 @@ int run_solve(const Args& args, std::ostream& out, std::ostream& err) {
   try {
     const std::string text = spec_path == "-" ? io::read_stream(std::cin) : io::read_text_file(spec_path);
     try {
-      content = io::motion_file_text(io::solve(io::parse_spec(io::parse_spec_text(text))));
+      content = io::motion_file_text(app::solve(io::parse_spec(io::parse_spec_text(text))));
     } catch (const io::InputError& e) {
       return cmd.fail(e, err, spec_path);
     }

@@ -19,6 +19,7 @@
 #include "g4motion/experiments/report.hpp"
 #include "g4motion/io/errors.hpp"
 #include "g4motion/io/files.hpp"
+#include "g4motion/app/solve.hpp"
 #include "g4motion/io/spec.hpp"
 #include "g4motion/motion/bezier.hpp"
 #include "g4motion/motion/finite_difference.hpp"
@@ -164,7 +165,7 @@ io::SolveSpec parse_spec_at(const Json& spec, const std::string& ptr) {
 }
 io::MotionFile solve_spec(const io::SolveSpec& spec, const std::string& ptr) {
   try {
-    return io::solve(spec);
+    return app::solve(spec);
   } catch (const io::InputError& e) {
     throw e.under(ptr);
   }
@@ -177,15 +178,12 @@ std::vector<Pose<double>> solve_variant(const Json& spec_json, const Variant& v,
   for (auto it = v.fields.begin(); it != v.fields.end(); ++it)
     alt["poses"][v.pose][it.key()] = it.value();
   try {
-    return io::solve(io::parse_spec(alt)).control_poses;
+    return app::solve(io::parse_spec(alt)).control_poses;
   } catch (const io::InputError& e) {
-    const std::string pose_ptr = "/poses/" + std::to_string(v.pose) + "/";
-    const std::string& p = e.pointer();
-    if (p.rfind(pose_ptr, 0) == 0) {
-      const std::string rest = p.substr(pose_ptr.size());
-      const std::string field = rest.substr(0, rest.find('/'));
-      if (v.fields.contains(field)) throw InputError(v.pointer + "/" + rest, e.message());
-    }
+    const std::string pose = "/poses/" + std::to_string(v.pose) + "/";
+    for (auto it = v.fields.begin(); it != v.fields.end(); ++it)
+      if (const auto rest = e.below(pose + it.key()))
+        throw InputError(v.pointer + "/" + it.key() + *rest, e.message());
     throw e.under(ptr);
   }
 }
@@ -340,7 +338,7 @@ Json zero_end_acceleration_extension(const Json& e, const std::string& ptr) {
   io::MotionFile zero_file;
   try {
     zero_spec = io::parse_spec(zero_json);
-    zero_file = io::solve(zero_spec);
+    zero_file = app::solve(zero_spec);
   } catch (const io::InputError& err) {
     throw InputError(ptr + err.pointer(),
                      "the example with zero end accelerations (the report's extension): " +

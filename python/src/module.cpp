@@ -7,9 +7,10 @@
 //   BezierMotion, BSplineMotion, SlerpMotion   the motions of Sections 3–4 (motion/), each with
 //                             the reference point of its motion file; sample() reports what
 //                             `g4motion sample` does, from exact derivatives (motion/kinematics.hpp)
-//   solve(spec), load_motion(d)  the io layer (io/spec.hpp, io/motion_file.hpp): a Python dict of
-//                             the JSON structure is converted to nlohmann::json recursively, so
-//                             errors carry the same JSON pointers as the command line
+//   solve(spec), load_motion(d)  app::solve (app/solve.hpp) and the io layer (io/spec.hpp,
+//                             io/motion_file.hpp): a Python dict of the JSON structure is converted
+//                             to nlohmann::json recursively (JSON text is parsed as the command
+//                             line parses it), so errors carry the same JSON pointers
 //   end_control_pose, end_control_pose_family   Theorem 5.1 (fitting/end_construction.hpp)
 //   calc(expr, exact)         the calc language (io/calc.hpp)
 //   methods, default_methods, method_motion (ComparedMotion), compare
@@ -18,8 +19,9 @@
 //                             (G4MOTION_PYTHON_HAS_EXPERIMENTS; the attribute has_compare says so)
 //
 // Errors: io::InputError → InputError (a ValueError; .pointer, .message), io::UnmetConstraintError
-// → UnmetConstraintError (an InputError), fitting::InfeasibleEndError and infeasible ends of
-// solve() → InfeasibleEndError (an UnmetConstraintError; .degree, the smallest degree that works,
+// → UnmetConstraintError (an InputError), io::InfeasibleEndError (infeasible ends of solve() and
+// of the methods, translated once by app/spec_errors.hpp) and fitting::InfeasibleEndError →
+// InfeasibleEndError (an UnmetConstraintError; .degree, the smallest degree that works,
 // .omega_norm, .rate), calc errors → CalcError (a ValueError; .position), other io::Error and
 // std::invalid_argument/std::domain_error → ValueError, wrong array shapes → ValueError,
 // arguments of the wrong type → TypeError.
@@ -43,6 +45,8 @@
 #include <vector>
 
 #include "g4motion/algebra/pose.hpp"
+#include "g4motion/app/solve.hpp"
+#include "g4motion/app/spec_errors.hpp"
 #include "g4motion/fitting/end_construction.hpp"
 #include "g4motion/fitting/interpolation.hpp"
 #include "g4motion/io/calc.hpp"
@@ -86,15 +90,6 @@ ExceptionTypes& exception_types() {
   static ExceptionTypes types;
   return types;
 }
-
-/// A C++ exception carrying what the Python InfeasibleEndError reports.
-struct Infeasible {
-  std::string what;     ///< str() of the exception
-  std::string message;  ///< without the JSON pointer (as InputError.message)
-  std::optional<int> degree;
-  std::optional<double> omega_norm, rate;
-  std::optional<std::string> pointer;
-};
 
 /// A calc error with its formatted message (caret diagnostic).
 struct CalcFailure {
@@ -576,33 +571,19 @@ PoseD end_control_pose_family(const PoseD& s, const py::handle& v, const py::han
 
 // ---- solve, load_motion --------------------------------------------------------------------------
 
+/// A spec given as a dict (to_json) or as JSON text (read as the command line reads a spec file:
+/// syntax errors and duplicate keys are InputErrors at their pointer).
+io::Json spec_json(const py::object& spec_in) {
+  if (py::isinstance<py::str>(spec_in)) return io::parse_spec_text(spec_in.cast<std::string>());
+  return to_json(spec_in, "", 0);
+}
+
 py::object solve(const py::object& spec_in) {
-  const io::Json j = to_json(spec_in, "", 0);
-  const io::SolveSpec spec = io::parse_spec(j);
+  const io::SolveSpec spec = io::parse_spec(spec_json(spec_in));
   io::MotionFile file;
   {
     py::gil_scoped_release release;
-    try {
-      file = io::solve(spec);
-    } catch (const io::UnmetConstraintError& e) {
-      // An infeasible end (|Ω| ≥ 2n/(t1 − t0), Theorem 5.1) is located at its angular velocity;
-      // one past it (no unit S2 for the end accelerations) at its angular acceleration.
-      const std::string& p = e.pointer();
-      if (!p.ends_with("/angular_velocity") && !p.ends_with("/angular_acceleration")) throw;
-      // The smallest Bézier degree that meets every constraint; a B-spline spec has none to offer
-      // (its end rates come from the parameters, and the message says what would work).
-      std::optional<int> degree;
-      if (spec.motion == "bezier") {
-        fitting::BezierOptions opt;
-        opt.reference_point = spec.reference_point;
-        try {
-          degree = fitting::minimal_bezier_degree(spec.poses, opt);
-        } catch (const std::exception&) {
-          degree.reset();
-        }
-      }
-      throw Infeasible{e.what(), e.message(), degree, std::nullopt, std::nullopt, p};
-    }
+    file = app::solve(spec);
   }
   return wrap(io::make_motion(file), file.reference_point);
 }
@@ -661,8 +642,7 @@ struct BoundCompared {
 /// The problem of a spec dict, named "spec" unless told otherwise: converted as solve(spec) converts
 /// it (to_json, io::parse_spec), so invalid input raises the same InputError with its pointer.
 experiments::CompareProblem compare_problem_of(const py::object& spec_in, const std::string& name) {
-  const io::Json j = to_json(spec_in, "", 0);
-  return experiments::problem_from_spec(io::parse_spec(j), name);
+  return experiments::problem_from_spec(io::parse_spec(spec_json(spec_in)), name);
 }
 
 /// The method names asked for: each registered (std::invalid_argument → ValueError naming the
@@ -685,44 +665,11 @@ std::vector<std::string> method_names(const py::object& methods) {
 }
 
 /// Builds the motion of `method` for the problem without the GIL. A method that cannot meet the
-/// constraints raises what solve() raises for them, located as io::solve locates them
-/// (io/spec.cpp): an infeasible end → InfeasibleEndError at its angular velocity, an unsupported
-/// velocity or a singular system → UnmetConstraintError, malformed constraints → InputError.
+/// constraints raises what solve() raises for them: the one translation of app/spec_errors.hpp.
 experiments::MethodOutput construct_method(const fitting::Method& entry,
                                            const experiments::CompareProblem& problem) {
-  const auto pointer_of = [](const fitting::ConstraintError& e, const char* field) {
-    if (!e.index()) return std::string("/poses");
-    return "/poses/" + std::to_string(*e.index()) + (field[0] ? std::string("/") + field : "");
-  };
-  const auto located = [](const std::string& pointer, const std::string& message) {
-    return pointer + ": " + message;
-  };
   py::gil_scoped_release release;
-  try {
-    return entry.construct(problem);
-  } catch (const fitting::ConstraintError& e) {
-    using K = fitting::ConstraintError::Kind;
-    switch (e.kind()) {
-      case K::invalid: throw io::InputError(pointer_of(e, ""), e.what());
-      case K::infeasible: {
-        const std::string p = pointer_of(e, "angular_velocity");
-        std::optional<int> degree;
-        if (e.suggested_degree() > 0) degree = e.suggested_degree();
-        throw Infeasible{located(p, e.what()), e.what(), degree, std::nullopt, std::nullopt, p};
-      }
-      case K::unsupported: throw io::UnmetConstraintError(pointer_of(e, "velocity"), e.what());
-      case K::degree_too_small:
-      case K::singular: break;
-    }
-    throw io::UnmetConstraintError("/poses", e.what());
-  } catch (const fitting::InfeasibleEndError& e) {
-    throw Infeasible{located("/poses", e.what()), e.what(), std::nullopt, e.omega_norm(), e.rate(),
-                     std::string("/poses")};
-  } catch (const std::invalid_argument& e) {
-    throw io::InputError("/poses", e.what());
-  } catch (const std::domain_error& e) {
-    throw io::UnmetConstraintError("/poses", e.what());
-  }
+  return app::with_spec_errors([&] { return entry.construct(problem); });
 }
 
 BoundCompared method_motion(const py::object& spec, const std::string& method) {
@@ -996,13 +943,13 @@ PYBIND11_MODULE(_g4motion, m) {
     const ExceptionTypes& types = exception_types();
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const Infeasible& e) {
-      raise_with(types.infeasible, e.what,
-                 {{"degree", optional_object(e.degree)},
-                  {"omega_norm", optional_object(e.omega_norm)},
-                  {"rate", optional_object(e.rate)},
-                  {"pointer", optional_object(e.pointer)},
-                  {"message", py::str(e.message)}});
+    } catch (const io::InfeasibleEndError& e) {
+      raise_with(types.infeasible, e.what(),
+                 {{"degree", optional_object(e.degree())},
+                  {"omega_norm", optional_object(e.omega_norm())},
+                  {"rate", optional_object(e.rate())},
+                  {"pointer", py::str(e.pointer())},
+                  {"message", py::str(e.message())}});
     } catch (const CalcFailure& e) {
       raise_with(types.calc, e.message, {{"position", py::int_(e.position)}});
     } catch (const fitting::InfeasibleEndError& e) {
@@ -1184,7 +1131,8 @@ PYBIND11_MODULE(_g4motion, m) {
 
   // ---- functions ----
   m.def("solve", &solve, py::arg("spec"),
-        "The motion `g4motion solve` builds from a spec (a dict of the JSON structure of io/spec.hpp): "
+        "The motion `g4motion solve` builds from a spec (a dict of the JSON structure of io/spec.hpp, "
+        "or its JSON text): "
         "a BezierMotion or BSplineMotion. Raises InputError/UnmetConstraintError (with the command "
         "line's JSON-pointer message) or InfeasibleEndError.");
   m.def("load_motion", &load_motion, py::arg("motion_file"),

@@ -27,3 +27,8 @@ endif()
 add_executable(g4motion_consumer main.cpp)
 target_compile_options(g4motion_consumer PRIVATE -Wall -Wextra)
 target_link_libraries(g4motion_consumer PRIVATE g4motion::fitting)
+
+# The calc language alone: g4motion::calc needs the algebra only, not fitting or Ceres.
+add_executable(g4motion_calc_consumer calc_main.cpp)
+target_compile_options(g4motion_calc_consumer PRIVATE -Wall -Wextra)
+target_link_libraries(g4motion_calc_consumer PRIVATE g4motion::calc)

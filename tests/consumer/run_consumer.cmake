@@ -46,7 +46,8 @@ if(MODE STREQUAL "find_package")
   # Includes libdir as GNUInstallDirs chose it for a non-/usr prefix.
   foreach(f include/g4motion/algebra/pose.hpp include/g4motion/algebra/detail/kernels/target.hpp
             include/g4motion/motion/bspline.hpp include/g4motion/fitting/interpolation.hpp
-            include/g4motion/io/json.hpp lib/libg4motion_algebra.a lib/libg4motion_fitting.a
+            include/g4motion/io/json.hpp include/g4motion/io/calc.hpp include/g4motion/app/solve.hpp
+            lib/libg4motion_algebra.a lib/libg4motion_fitting.a lib/libg4motion_calc.a lib/libg4motion_app.a
             lib/cmake/g4motion/g4motionConfig.cmake lib/cmake/g4motion/g4motionConfigVersion.cmake
             lib/cmake/g4motion/g4motionTargets.cmake bin/g4motion)
     if(NOT EXISTS ${prefix}/${f})
@@ -81,7 +82,7 @@ print('python: OK', f)"
   endif()
 elseif(MODE STREQUAL "add_subdirectory")
   list(APPEND configure_args -DG4MOTION_SOURCE_TREE=${G4MOTION_SOURCE_DIR})
-  set(target g4motion_consumer)
+  set(target g4motion_consumer g4motion_calc_consumer)
 else()
   message(FATAL_ERROR "run_consumer.cmake: MODE must be find_package or add_subdirectory (got '${MODE}')")
 endif()
@@ -95,6 +96,31 @@ if(MODE STREQUAL "find_package")
   endif()
 endif()
 run("build" ${CMAKE_COMMAND} --build ${build} --target ${target} -j 2)
+
+# The calc-only consumer links no Ceres: neither its link command (Ninja) nor the shared libraries
+# it loads name it.
+if(GENERATOR STREQUAL "Ninja")
+  run("the calc consumer's link command" ${MAKE_PROGRAM} -C ${build} -t commands g4motion_calc_consumer)
+  string(REGEX MATCH "[^\n]*-o g4motion_calc_consumer[^\n]*" link_line "${run_output}")
+  if(link_line STREQUAL "")
+    message(FATAL_ERROR "consumer (${MODE}): no link command for g4motion_calc_consumer:\n${run_output}")
+  endif()
+  if(link_line MATCHES "ceres|g4motion_fitting|g4motion_io")
+    message(FATAL_ERROR "consumer (${MODE}): g4motion::calc links more than the algebra: ${link_line}")
+  endif()
+  message(STATUS "calc consumer link command: ${link_line}")
+endif()
+find_program(LDD ldd)
+if(LDD)
+  run("ldd of the calc consumer" ${LDD} ${build}/g4motion_calc_consumer)
+  if(run_output MATCHES "ceres")
+    message(FATAL_ERROR "consumer (${MODE}): the calc consumer loads Ceres:\n${run_output}")
+  endif()
+endif()
+run("run the calc consumer" ${build}/g4motion_calc_consumer)
+if(NOT run_output MATCHES "calc consumer: OK\n")
+  message(FATAL_ERROR "consumer (${MODE}): the calc consumer:\n${run_output}")
+endif()
 
 # The consumer's own compile command.
 file(READ ${build}/compile_commands.json commands)

@@ -25,6 +25,7 @@
 #include "g4motion/fitting/interpolation.hpp"
 #include "g4motion/io/errors.hpp"
 #include "g4motion/io/files.hpp"
+#include "g4motion/app/solve.hpp"
 #include "g4motion/io/spec.hpp"
 #include "g4motion/motion/bezier.hpp"
 #include "g4motion/motion/kinematics.hpp"
@@ -397,7 +398,7 @@ TEST(Reproduction, TheReadySpecsAreTheExamplesSolveSpecs) {
     const Json ready = io::parse_spec_text(
         io::read_text_file(source_dir() + "/papers/mullineux2018/specs/" + name + ".json"));
     EXPECT_EQ(ready, example_solve_spec(e)) << name;
-    const io::MotionFile file = io::solve(io::parse_spec(ready));
+    const io::MotionFile file = app::solve(io::parse_spec(ready));
     const Json& cp = reproduction().results["examples"][name]["control_poses"];
     ASSERT_EQ(file.control_poses.size(), cp.size()) << name;
     for (std::size_t i = 0; i < cp.size(); ++i)
@@ -415,7 +416,7 @@ TEST(Reproduction, VariantIsAnExtraSolveComparedWithThePrintedPoses) {
   Json spec = example_solve_spec(examples_doc()["examples"]["example1"]);
   spec["poses"][1]["axis"] = Json::parse("[0.267, 0.535, 0.802]");
   spec["poses"][1]["angle"] = 1.959;
-  const io::MotionFile f = io::solve(io::parse_spec(spec));
+  const io::MotionFile f = app::solve(io::parse_spec(spec));
   const Json& printed = examples_doc()["examples"]["example1"]["printed_control_poses"];
   double worst = 0;
   for (std::size_t i = 0; i < f.control_poses.size(); ++i)

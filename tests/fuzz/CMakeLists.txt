@@ -9,9 +9,9 @@
 # The comparison readers (compare_spec, results_csv) need g4motion::experiments (the command line
 # build, G4MOTION_BUILD_CLI).
 set(_fuzz_targets spec_solve motion_sample calc)
-set(_fuzz_libs_spec_solve g4motion::io)
+set(_fuzz_libs_spec_solve g4motion::app)
 set(_fuzz_libs_motion_sample g4motion::io)
-set(_fuzz_libs_calc g4motion::io)
+set(_fuzz_libs_calc g4motion::calc)
 if(TARGET g4motion_experiments)
   list(APPEND _fuzz_targets compare_spec results_csv)
   set(_fuzz_libs_compare_spec g4motion::experiments)

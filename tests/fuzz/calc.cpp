@@ -35,7 +35,7 @@
 #include "g4motion/io/calc.hpp"
 #include "g4motion/io/calc_parser.hpp"
 #include "g4motion/io/errors.hpp"
-#include "g4motion/io/limits.hpp"
+#include "g4motion/io/calc_limits.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// Fuzz target spec_solve: solve-spec text → io::parse_spec_text → io::parse_spec → io::solve.
+// Fuzz target spec_solve: solve-spec text → io::parse_spec_text → io::parse_spec → app::solve.
 // Properties (a violation is a finding, fuzz_support.hpp):
 //   • every failure is an io::Error (InputError / UnmetConstraintError);
 //   • a successful solve gives a motion file whose motion (io::make_motion) meets every constraint
@@ -28,6 +28,7 @@
 #include "fuzz_support.hpp"
 #include "g4motion/io/errors.hpp"
 #include "g4motion/io/motion_file.hpp"
+#include "g4motion/app/solve.hpp"
 #include "g4motion/io/spec.hpp"
 #include "g4motion/motion/kinematics.hpp"
 
@@ -123,7 +124,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::unexpected_exception("parse_spec", e);
   }
   try {
-    file = io::solve(spec);
+    file = app::solve(spec);
   } catch (const io::Error&) {
     return 0;  // InputError or UnmetConstraintError: the solve said why not
   } catch (const std::exception& e) {

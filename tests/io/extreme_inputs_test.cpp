@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "g4motion/io/samples.hpp"
+#include "g4motion/app/solve.hpp"
 #include "g4motion/io/spec.hpp"
 #include "g4motion/motion/kinematics.hpp"
 
@@ -16,6 +17,7 @@ namespace {
 
 using namespace g4motion;
 using namespace g4motion::io;
+using g4motion::app::solve;
 using V = Vector3<double>;
 
 double relative_error(const V& got, const V& expected, double scale) {

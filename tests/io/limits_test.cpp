@@ -15,11 +15,13 @@
 #include "g4motion/io/json.hpp"
 #include "g4motion/io/limits.hpp"
 #include "g4motion/io/motion_file.hpp"
+#include "g4motion/app/solve.hpp"
 #include "g4motion/io/spec.hpp"
 
 namespace {
 
 using namespace g4motion::io;
+using g4motion::app::solve;
 namespace fs = std::filesystem;
 
 bool contains(const std::string& s, const std::string& part) {

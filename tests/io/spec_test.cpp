@@ -1,4 +1,4 @@
-// The solve spec reader and solve() (io/spec.hpp), as library functions: what each field becomes,
+// The solve spec reader (io/spec.hpp) and solve() (app/solve.hpp), as library functions: what each field becomes,
 // the cases the mutation run showed missing (a degree-1 Bézier spec solves; a B-spline spec of
 // degree 2 is refused naming /degree), and the statuses of the error hierarchy.
 #include <gtest/gtest.h>
@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "g4motion/app/solve.hpp"
 #include "g4motion/io/spec.hpp"
 #include "g4motion/motion/bezier.hpp"
 #include "g4motion/motion/kinematics.hpp"
@@ -29,7 +30,7 @@ Json two_poses() {
 
 std::string pointer_of_error(const Json& j) {
   try {
-    (void)g4motion::io::solve(g4motion::io::parse_spec(j));
+    (void)g4motion::app::solve(g4motion::io::parse_spec(j));
   } catch (const InputError& e) {
     return e.pointer();
   }
@@ -54,7 +55,7 @@ TEST(Spec, DegreeOneBezierSolvesThroughBothPoses) {
   Json j = two_poses();
   j["degree"] = 1;
   const g4motion::io::SolveSpec spec = g4motion::io::parse_spec(j);
-  const g4motion::io::MotionFile m = g4motion::io::solve(spec);
+  const g4motion::io::MotionFile m = g4motion::app::solve(spec);
   EXPECT_EQ(m.kind, "bezier");
   EXPECT_EQ(m.degree, 1);
   ASSERT_EQ(m.control_poses.size(), 2u);
@@ -90,7 +91,7 @@ TEST(Spec, ErrorsNameTheFieldAndCarryTheirStatus) {
   j["poses"][0]["angular_velocity"] = {100, 0, 0};  // far beyond the feasibility bound 2n/(t1 − t0)
   j["degree"] = 2;
   try {
-    (void)g4motion::io::solve(g4motion::io::parse_spec(j));
+    (void)g4motion::app::solve(g4motion::io::parse_spec(j));
     FAIL();
   } catch (const UnmetConstraintError& e) {
     EXPECT_EQ(e.status(), ExitStatus::unmet_constraints);
@@ -205,7 +206,7 @@ double relative(const V& a, const V& b) { return (a - b).norm() / b.norm(); }
 
 TEST(Spec, EndAccelerationsAreMetAndCountInTheDegree) {
   const g4motion::io::SolveSpec spec = g4motion::io::parse_spec(with_accelerations());
-  const g4motion::io::MotionFile m = g4motion::io::solve(spec);
+  const g4motion::io::MotionFile m = g4motion::app::solve(spec);
   // Two poses, two velocity pairs, two acceleration pairs: six control poses.
   EXPECT_EQ(m.kind, "bezier");
   EXPECT_EQ(m.degree, 5);
@@ -225,7 +226,7 @@ TEST(Spec, EndAccelerationsAreMetAndCountInTheDegree) {
   Json j = with_accelerations();
   j["degree"] = 4;
   try {
-    (void)g4motion::io::solve(g4motion::io::parse_spec(j));
+    (void)g4motion::app::solve(g4motion::io::parse_spec(j));
     FAIL() << "degree 4 accepted for 6 constraints";
   } catch (const InputError& e) {
     EXPECT_EQ(e.pointer(), "/degree");
@@ -242,7 +243,7 @@ TEST(Spec, AnInfeasibleAccelerationIsUnmetAtItsPose) {
   j["degree"] = 5;
   j["poses"][1]["angular_acceleration"] = {300, 0, 0};
   try {
-    (void)g4motion::io::solve(g4motion::io::parse_spec(j));
+    (void)g4motion::app::solve(g4motion::io::parse_spec(j));
     FAIL() << "an angular acceleration of 300 met at degree 5";
   } catch (const UnmetConstraintError& e) {
     EXPECT_EQ(e.status(), ExitStatus::unmet_constraints);
@@ -252,7 +253,7 @@ TEST(Spec, AnInfeasibleAccelerationIsUnmetAtItsPose) {
   // Without the degree, the smallest one that works is chosen and meets it.
   j.erase("degree");
   const g4motion::io::SolveSpec spec = g4motion::io::parse_spec(j);
-  const g4motion::io::MotionFile m = g4motion::io::solve(spec);
+  const g4motion::io::MotionFile m = g4motion::app::solve(spec);
   EXPECT_GT(m.degree, 5);
   const g4motion::BezierMotion<double> motion(m.control_poses, m.t0, m.t1);
   const auto k = g4motion::kinematics(motion, 1.0, spec.reference_point);

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "g4motion/io/calc_limits.hpp"
 #include "g4motion/motion/common.hpp"
 
 namespace g4motion::io::limits {
@@ -25,9 +26,7 @@ inline constexpr std::size_t kMaxPoses = 1'000'000;
 inline constexpr int kMaxMotionDegree = g4motion::kMaxDegree;
 /// Samples of one `g4motion sample` call (--n, or items of --t) or one Python sample() call.
 inline constexpr long long kMaxSamples = 10'000'000;
-/// Bytes of one `g4motion calc` program (calc::kMaxProductWork etc. in calc.hpp bound each
-/// product; kMaxCalcProgramWork bounds their sum).
-inline constexpr std::size_t kMaxCalcProgramBytes = std::size_t{64} << 10;  // 64 KiB
+// kMaxCalcProgramBytes, the bytes of one `g4motion calc` program: calc_limits.hpp (included above).
 /// Problems of one `g4motion compare --suite N` suite, and of a merged run (`--merge`): a run keeps
 /// its results until it writes them, and a merge holds every shard's (--shard k/m splits the work
 /// between processes, not the memory of the merge).

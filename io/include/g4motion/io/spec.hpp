@@ -1,4 +1,4 @@
-// The solve spec: the constraints `g4motion solve` turns into a motion.
+// The solve spec: the constraints `g4motion solve` turns into a motion (app/solve.hpp).
 //   {"motion": "bezier" | "bspline" (default "bezier"), "degree": n (optional),
 //    "reference_point": [x, y, z] (optional, body coordinates, default origin),
 //    "angle_unit": "rad" | "deg" (default "rad"),
@@ -42,7 +42,8 @@ struct SolveSpec {
   std::optional<int> degree;
   Vector3<double> reference_point = Vector3<double>::Zero();
   std::vector<fitting::PoseConstraint> poses;  ///< angles in radians, axes normalized
-  /// The spec's "body" (validated); unset: the default body (body_or_default). solve() ignores it.
+  /// The spec's "body" (validated); unset: the default body (body_or_default). app::solve() ignores
+  /// it.
   std::optional<Body> body;
 };
 
@@ -53,18 +54,5 @@ Body body_or_default(const SolveSpec& spec);
 Json parse_spec_text(const std::string& text);
 /// Validates and converts; throws InputError naming the field.
 SolveSpec parse_spec(const Json& j);
-
-/// Solves a spec as `g4motion solve` does (Theorem 5.1 at the ends, interior poses by the
-/// interpolation layer); the result has only finite numbers. Throws InputError (invalid input,
-/// e.g. a degree too small for the constraints, at /degree, naming the degree they need) or
-/// UnmetConstraintError (valid constraints that cannot be met as asked — e.g. an angular velocity
-/// or acceleration infeasible at the given degree, interior accelerations on a B-spline; the
-/// message says what would work), each at the field at fault. The result is checked against every
-/// constraint with its exact kinematics, to 1e-6 of the problem's own scale (spec.cpp,
-/// check_solution): lengths L = 1 + |reference point| + the largest |position|, rates
-/// W = 1 + the largest |Ω| + 1/h (h the shortest parameter step), speeds V = 1 + the largest
-/// |v| + L·W, angular accelerations 1 + the largest |dΩ/dt| + W², accelerations
-/// 1 + the largest |a| + V·W; a miss is an UnmetConstraintError at the constraint.
-MotionFile solve(const SolveSpec& spec);
 
 }  // namespace g4motion::io

@@ -29,7 +29,7 @@
 #include "g4motion/algebra/multivector.hpp"
 #include "g4motion/io/calc_parser.hpp"
 #include "g4motion/io/errors.hpp"
-#include "g4motion/io/limits.hpp"
+#include "g4motion/io/calc_limits.hpp"
 
 namespace g4motion::io {
 
