@@ -91,6 +91,14 @@ ExceptionTypes& exception_types() {
   return types;
 }
 
+/// Theorem 5.1 refused by end_control_pose, with the smallest Bézier degree that works on its
+/// domain (an InfeasibleEndError without a pointer: no spec).
+struct EndInfeasible {
+  std::string what;
+  int degree;
+  double omega_norm, rate;
+};
+
 /// A calc error with its formatted message (caret diagnostic).
 struct CalcFailure {
   std::string message;
@@ -540,8 +548,7 @@ PoseD end_control_pose(const PoseD& s, const py::handle& v, const py::handle& w,
     return in.far ? fitting::far_end_control_pose(s, in.reference_point, in.velocity, in.angular_velocity, in.rate, r)
                   : fitting::end_control_pose(s, in.reference_point, in.velocity, in.angular_velocity, in.rate, r);
   } catch (const fitting::InfeasibleEndError& e) {
-    throw Infeasible{e.what(), e.what(), e.smallest_bezier_degree(in.t0, in.t1), e.omega_norm(), e.rate(),
-                     std::nullopt};
+    throw EndInfeasible{e.what(), e.smallest_bezier_degree(in.t0, in.t1), e.omega_norm(), e.rate()};
   }
 }
 
@@ -950,6 +957,13 @@ PYBIND11_MODULE(_g4motion, m) {
                   {"rate", optional_object(e.rate())},
                   {"pointer", py::str(e.pointer())},
                   {"message", py::str(e.message())}});
+    } catch (const EndInfeasible& e) {
+      raise_with(types.infeasible, e.what,
+                 {{"degree", py::int_(e.degree)},
+                  {"omega_norm", py::float_(e.omega_norm)},
+                  {"rate", py::float_(e.rate)},
+                  {"pointer", py::none()},
+                  {"message", py::str(e.what)}});
     } catch (const CalcFailure& e) {
       raise_with(types.calc, e.message, {{"position", py::int_(e.position)}});
     } catch (const fitting::InfeasibleEndError& e) {

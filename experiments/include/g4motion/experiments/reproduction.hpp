@@ -1,7 +1,7 @@
 // The reproduction of Mullineux, Cripps & Cross (2018), Section 6, as library functions (what
 // `g4motion reproduce` calls). Each example of the examples document
 // (papers/mullineux2018/examples.json) is solved exactly as `g4motion solve` solves a spec
-// (io::parse_spec and io::solve on the example's solve keys), then compared with what the paper
+// (io::parse_spec and app::solve on the example's solve keys), then compared with what the paper
 // prints: control poses, the derived properties at t0 and t1 computed exactly (kinematics()) and by
 // the Section 6 finite-difference procedure (fd_rates_section6, h = 0.001, three schemes), and two
 // baselines on the same control poses, the slerp motion (SlerpMotion) and the matrix-space blend
