@@ -1,12 +1,12 @@
 #include "g4motion/app/solve.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 #include <variant>
-
-#include <fmt/format.h>
 
 #include "g4motion/app/spec_errors.hpp"
 #include "g4motion/io/errors.hpp"
@@ -73,20 +73,26 @@ void check_solution(const SolveSpec& spec, const AnyMotion& motion) {
     const auto& c = spec.poses[i];
     const std::string at = "/poses/" + std::to_string(i);
     const Kinematics<double> k = std::visit(
-        [&](const auto& m) { return kinematics_from_derivatives(c.t, m.evaluate_with_derivatives(c.t), ref, norm_scale); },
+        [&](const auto& m) {
+          return kinematics_from_derivatives(c.t, m.evaluate_with_derivatives(c.t), ref,
+                                             norm_scale);
+        },
         motion);
     if (!k.pose.is_finite() || !k.position.allFinite() || !k.velocity.allFinite() ||
         !k.angular_velocity_world.allFinite() || !std::isfinite(k.relative_norm))
-      throw UnmetConstraintError(at, "the solved motion overflows double precision at t = " + number(c.t) +
-                                         " (its position, velocity or angular velocity there is beyond "
-                                         "double); scale the inputs");
+      throw UnmetConstraintError(
+          at, "the solved motion overflows double precision at t = " + number(c.t) +
+                  " (its position, velocity or angular velocity there is beyond "
+                  "double); scale the inputs");
     if (c.rate && (!k.acceleration.allFinite() || !k.angular_acceleration_world.allFinite()))
-      throw UnmetConstraintError(at, "the solved motion overflows double precision at t = " + number(c.t) +
-                                         " (its acceleration or angular acceleration there is beyond "
-                                         "double); scale the inputs");
+      throw UnmetConstraintError(
+          at, "the solved motion overflows double precision at t = " + number(c.t) +
+                  " (its acceleration or angular acceleration there is beyond "
+                  "double); scale the inputs");
     const Quaternion<double> q = k.pose.real_quat(), qc = c.pose.real_quat();
     const double qn = std::sqrt(dot(q, q)), qcn = std::sqrt(dot(qc, qc));
-    const Eigen::Vector4d a(q.w / qn, q.x / qn, q.y / qn, q.z / qn), b(qc.w / qcn, qc.x / qcn, qc.y / qcn, qc.z / qcn);
+    const Eigen::Vector4d a(q.w / qn, q.x / qn, q.y / qn, q.z / qn),
+        b(qc.w / qcn, qc.x / qcn, qc.y / qcn, qc.z / qcn);
     const double rotation = std::min((a - b).norm(), (a + b).norm());
     const double position = (k.position - c.pose.transform_point(ref)).norm() / length;
     double velocity = 0, angular = 0, linear_rate = 0, angular_rate_error = 0;
@@ -96,14 +102,20 @@ void check_solution(const SolveSpec& spec, const AnyMotion& motion) {
     }
     if (c.rate) {
       linear_rate = (k.acceleration - c.rate->acceleration).norm() / acceleration;
-      angular_rate_error = (k.angular_acceleration_world - c.rate->angular_acceleration).norm() / angular_rate;
+      angular_rate_error =
+          (k.angular_acceleration_world - c.rate->angular_acceleration).norm() / angular_rate;
     }
-    const double worst = std::max({rotation, position, velocity, angular, linear_rate, angular_rate_error});
+    const double worst =
+        std::max({rotation, position, velocity, angular, linear_rate, angular_rate_error});
     if (!(worst <= kSolutionTolerance))
       throw UnmetConstraintError(
-          at, "the constraints are too badly scaled for double precision: the solved motion misses this "
-              "constraint by " + number(worst) + " of its scale (rotation " + number(rotation) + ", position " +
-              number(position) + ", velocity " + number(velocity) + ", angular velocity " + number(angular) +
+          at,
+          "the constraints are too badly scaled for double precision: the solved motion misses "
+          "this "
+          "constraint by " +
+              number(worst) + " of its scale (rotation " + number(rotation) + ", position " +
+              number(position) + ", velocity " + number(velocity) + ", angular velocity " +
+              number(angular) +
               (c.rate ? ", acceleration " + number(linear_rate) + ", angular acceleration " +
                             number(angular_rate_error)
                       : std::string()) +
@@ -123,13 +135,14 @@ MotionFile solve(const SolveSpec& spec) {
       if (need > kMaxDegree) {
         // The degree counts the constraints and, with an end angular velocity, |Ω|(t1 − t0)/2
         // (Theorem 5.1 needs |Ω| < 2n/(t1 − t0)).
-        const std::string degree = need == std::numeric_limits<int>::max() ? "beyond 2147483646"
-                                                                           : std::to_string(need);
-        throw UnmetConstraintError("/poses",
-                         "the constraints need a Bezier motion of degree " + degree + ", above the maximum " +
-                             std::to_string(kMaxDegree) +
-                             "; use \"motion\": \"bspline\", fewer constraints, or (for an end angular "
-                             "velocity) a parameter domain over which |Omega| (t1 - t0) / 2 is smaller");
+        const std::string degree =
+            need == std::numeric_limits<int>::max() ? "beyond 2147483646" : std::to_string(need);
+        throw UnmetConstraintError(
+            "/poses",
+            "the constraints need a Bezier motion of degree " + degree + ", above the maximum " +
+                std::to_string(kMaxDegree) +
+                "; use \"motion\": \"bspline\", fewer constraints, or (for an end angular "
+                "velocity) a parameter domain over which |Omega| (t1 - t0) / 2 is smaller");
       }
       return make_motion_file(fitting::interpolate_bezier(spec.poses, opt), spec.reference_point);
     }
@@ -139,9 +152,10 @@ MotionFile solve(const SolveSpec& spec) {
     return make_motion_file(fitting::interpolate_bspline(spec.poses, opt), spec.reference_point);
   });
   if (!all_finite(file)) {
-    throw UnmetConstraintError("/poses",
-                     "the solution overflows double precision (inputs too large, or |Omega| too close "
-                     "to 2n/(t1 - t0)); scale the inputs or raise the degree");
+    throw UnmetConstraintError(
+        "/poses",
+        "the solution overflows double precision (inputs too large, or |Omega| too close "
+        "to 2n/(t1 - t0)); scale the inputs or raise the degree");
   }
   check_solution(spec, make_motion(file));
   for (auto& pose : file.control_poses)

@@ -16,15 +16,21 @@ std::string spec_pointer(const fitting::ConstraintError& e) {
   if (!e.index() || e.field() == F::knots) return "/poses";
   const std::string pose = "/poses/" + std::to_string(*e.index());
   switch (e.field()) {
-    case F::t: return pose + "/t";
-    case F::velocity: return pose + "/velocity";
-    case F::angular_velocity: return pose + "/angular_velocity";
-    case F::acceleration: return pose + "/acceleration";
-    case F::angular_acceleration: return pose + "/angular_acceleration";
+    case F::t:
+      return pose + "/t";
+    case F::velocity:
+      return pose + "/velocity";
+    case F::angular_velocity:
+      return pose + "/angular_velocity";
+    case F::acceleration:
+      return pose + "/acceleration";
+    case F::angular_acceleration:
+      return pose + "/angular_acceleration";
     case F::constraints:
     case F::pose:
     case F::degree:
-    case F::knots: break;
+    case F::knots:
+      break;
   }
   return pose;
 }
@@ -45,12 +51,14 @@ void rethrow_as_spec_error() {
         // |Ω| ≥ 2n/(t1 − t0) (Theorem 5.1), or end accelerations whose unit third control pose
         // does not exist at this degree (end_construction.hpp, second_end_control_pose).
         const int d = e.suggested_degree();
-        throw io::InfeasibleEndError(at, e.what(), d > 0 && d <= kMaxDegree ? std::optional<int>(d) : std::nullopt);
+        throw io::InfeasibleEndError(
+            at, e.what(), d > 0 && d <= kMaxDegree ? std::optional<int>(d) : std::nullopt);
       }
       case K::unsupported:
         throw io::UnmetConstraintError(at, e.what());
       case K::singular:
-        throw io::UnmetConstraintError(at, std::string(e.what()) + "; try another degree or move the interior parameters");
+        throw io::UnmetConstraintError(
+            at, std::string(e.what()) + "; try another degree or move the interior parameters");
     }
     throw io::UnmetConstraintError(at, e.what());
   } catch (const fitting::InfeasibleEndError& e) {

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "g4motion/app/solve.hpp"
 #include "g4motion/experiments/compare.hpp"
 #include "g4motion/io/errors.hpp"
 #include "g4motion/io/motion_file.hpp"
@@ -95,9 +96,9 @@ TEST(SpecBody, InvalidBodiesArePointedAt) {
 
 TEST(SpecBody, SolveIgnoresTheBody) {
   Json j = base_spec();
-  const std::string without = motion_file_text(solve(parse_spec(j)));
+  const std::string without = motion_file_text(app::solve(parse_spec(j)));
   j["body"] = parse_spec_text(R"({"box": [3, 1, 0.2], "mass": 7, "centre": [1, 1, 1]})");
-  EXPECT_EQ(motion_file_text(solve(parse_spec(j))), without);
+  EXPECT_EQ(motion_file_text(app::solve(parse_spec(j))), without);
 }
 
 }  // namespace
