@@ -15,6 +15,9 @@ if(G4MOTION_BUILD_CLI)
       "G4MOTION_BUILT_FROM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
       "G4MOTION_INSTALLED_SCRIPTS_DIR=\"${CMAKE_INSTALL_DATADIR}/g4motion/scripts\""
       "G4MOTION_INSTALLED_BIN_DIR=\"${CMAKE_INSTALL_BINDIR}\"")
+    # The version recorded in the run.json of each comparison (compare_shards.hpp).
+    set_source_files_properties(src/compare_merge.cpp PROPERTIES
+      COMPILE_DEFINITIONS "G4MOTION_VERSION=\"${PROJECT_VERSION}\"")
     add_library(g4motion::experiments ALIAS g4motion_experiments)
   endif()
 

@@ -12,6 +12,7 @@ DIR/profiles.json, and writes into DIR/figures/:
                      energy ratio to the reference optimum (energy_ratio); when it was not run, the
                      ratio to the path reference's energy on the same problem instead (the axis
                      label says which).
+A partial merge (run.json: "partial") says "partial: X of N problems" in every title.
 """
 import csv
 import json
@@ -65,7 +66,14 @@ def holder(roles, role):
     return names[0] if names else None
 
 
-def ratio_figure(rows, roles, out):
+def partial_note(run):
+    """ "partial: X of N problems" for a partial merge (run.json), else "". """
+    if not run.get("partial"):
+        return ""
+    return "partial: %d of %d problems" % (run["problems"], run["n"])
+
+
+def ratio_figure(rows, roles, out, note=""):
     methods = []
     for r in rows:
         if r["method"] not in methods:
@@ -100,8 +108,8 @@ def ratio_figure(rows, roles, out):
         ax.text(0.5, 0.5, "no energy ratios", ha="center", va="center", transform=ax.transAxes)
     ax.set_xlabel("covariant-acceleration energy / " +
                   ("%s's (the optimum)" % optimum if has_optimum else "%s's" % reference))
-    ax.set_title("energy ratios over %d problems (box: quartiles, whiskers: min-max)"
-                 % len({r["problem"] for r in rows}))
+    ax.set_title("energy ratios over %d problems (box: quartiles, whiskers: min-max)%s"
+                 % (len({r["problem"] for r in rows}), "\n" + note if note else ""))
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -120,8 +128,9 @@ def main():
             for problem in json.load(f)["problems"]:
                 problem_figure(problem, os.path.join(figures, problem["problem"] + ".png"))
     with open(os.path.join(d, "run.json")) as f:
-        roles = json.load(f).get("roles", {})
-    ratio_figure(rows, roles, os.path.join(figures, "energy_ratios.png"))
+        run = json.load(f)
+    ratio_figure(rows, run.get("roles", {}), os.path.join(figures, "energy_ratios.png"),
+                 partial_note(run))
 
 
 if __name__ == "__main__":

@@ -227,7 +227,8 @@ ProblemResult compare_problem(const CompareProblem& problem, const std::vector<s
 std::vector<ProblemResult> compare_problems(
     const std::vector<CompareProblem>& problems, const std::vector<std::string>& methods,
     const CompareOptions& options, int threads,
-    const std::function<void(std::size_t, std::size_t)>& progress) {
+    const std::function<void(std::size_t, std::size_t)>& progress,
+    const std::function<void(const ProblemResult&)>& completed) {
   for (const std::string& name : methods) (void)find_method(name);
   std::vector<ProblemResult> results(problems.size());
   std::atomic<std::size_t> next{0};
@@ -238,13 +239,20 @@ std::vector<ProblemResult> compare_problems(
     for (;;) {
       const std::size_t i = next.fetch_add(1);
       if (i >= problems.size()) return;
+      bool ok = true;
       try {
         results[i] = compare_problem(problems[i], methods, options);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (!error) error = std::current_exception();
+        ok = false;
       }
       const std::lock_guard<std::mutex> lock(mutex);
+      try {
+        if (ok && !error && completed) completed(results[i]);
+      } catch (...) {
+        if (!error) error = std::current_exception();
+      }
       ++done;
       if (progress) progress(done, problems.size());
     }

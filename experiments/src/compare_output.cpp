@@ -1,5 +1,6 @@
 // The comparison's outputs (compare.hpp): results.csv (write and read back), summary.md,
-// profiles.json, run.json, merging shard directories, and the directory written all or nothing.
+// profiles.json, and the directory written all or nothing (run.json and the merge of shard
+// directories: compare_merge.cpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "g4motion/experiments/compare_output.hpp"
+#include "g4motion/experiments/compare_shards.hpp"
 #include "g4motion/experiments/compare_suite.hpp"
 #include "g4motion/experiments/reproduction.hpp"
 #include "g4motion/io/errors.hpp"
@@ -65,16 +67,6 @@ std::vector<std::string> split_csv(const std::string& line, bool& ok) {
   }
   if (quoted) ok = false;
   return fields;
-}
-
-bool all_digits(const std::string& s) {
-  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
-}
-
-// Problem order: indices numerically when every name is one, else by name.
-bool problem_less(const std::string& a, const std::string& b, bool numeric) {
-  if (numeric) return a.size() != b.size() ? a.size() < b.size() : a < b;
-  return a < b;
 }
 
 // Linear interpolation between the closest ranks (numpy's default): q = p (n − 1).
@@ -152,6 +144,7 @@ std::vector<MethodRow> parse_results_csv(const std::string& text, const std::str
 CompareRun make_run(RunInfo info, std::vector<ProblemResult> problems) {
   CompareRun run;
   run.info = std::move(info);
+  run.info.problems = problems.size();
   for (const ProblemResult& p : problems)
     for (const MethodRow& r : p.rows) run.rows.push_back(r);
   run.problems = std::move(problems);
@@ -159,7 +152,9 @@ CompareRun make_run(RunInfo info, std::vector<ProblemResult> problems) {
 }
 
 std::string summary_markdown(const CompareRun& run) {
-  std::string s = "# g4motion compare: summary\n\n";
+  // A partial merge says so in its title (compare_shards.hpp).
+  std::string s = "# g4motion compare: summary" +
+                  (run.info.partial ? " (" + partial_note(run.info) + ")" : std::string()) + "\n\n";
   if (run.info.kind == "suite") {
     s += fmt::format("Suite of {} problems, seed {}", run.info.n, run.info.seed);
     if (!run.info.shards.empty()) {
@@ -240,108 +235,6 @@ io::Json profiles_json(const std::vector<ProblemResult>& problems) {
     out["problems"].push_back({{"problem", pr.problem}, {"methods", methods}});
   }
   return out;
-}
-
-io::Json run_info_json(const RunInfo& info) {
-  io::Json j{{"kind", info.kind}, {"methods", info.methods}};
-  // The roles of the run's methods (methods.hpp), for the figures script.
-  io::Json roles = io::Json::object();
-  for (const MethodRole role : fitting::kMethodRoles) {
-    io::Json holders = io::Json::array();
-    for (const std::string& name : info.methods)
-      for (const Method& m : method_registry())
-        if (m.name == name && m.has(role)) holders.push_back(name);
-    roles[std::string(fitting::to_string(role))] = holders;
-  }
-  j["roles"] = roles;
-  if (info.kind == "suite") {
-    j["n"] = info.n;
-    j["seed"] = info.seed;
-    j["shards"] = info.shards;
-  }
-  return j;
-}
-
-namespace {
-
-RunInfo read_run_info(const std::string& dir) {
-  const std::string path = (fs::path(dir) / "run.json").string();
-  const io::Json j = io::parse_json(io::read_text_file(path));
-  const auto bad = [&](const std::string& ptr, const std::string& what) {
-    return io::InputError(ptr, what).under(path + ":");
-  };
-  RunInfo info;
-  if (!j.is_object() || !j.contains("kind") || !j["kind"].is_string())
-    throw bad("/kind", "expected \"specs\" or \"suite\"");
-  info.kind = j["kind"].get<std::string>();
-  if (!j.contains("methods") || !j["methods"].is_array()) throw bad("/methods", "expected an array");
-  for (const io::Json& m : j["methods"]) {
-    if (!m.is_string()) throw bad("/methods", "expected method names");
-    info.methods.push_back(m.get<std::string>());
-  }
-  if (info.kind == "suite") {
-    if (!j.contains("n") || !j["n"].is_number_unsigned()) throw bad("/n", "expected a count");
-    if (!j.contains("seed") || !j["seed"].is_number_unsigned()) throw bad("/seed", "expected a seed");
-    if (!j.contains("shards") || !j["shards"].is_array()) throw bad("/shards", "expected an array");
-    info.n = j["n"].get<std::size_t>();
-    info.seed = j["seed"].get<std::uint64_t>();
-    for (const io::Json& k : j["shards"]) {
-      if (!k.is_string()) throw bad("/shards", "expected K/M strings");
-      info.shards.push_back(k.get<std::string>());
-    }
-  } else if (info.kind != "specs") {
-    throw bad("/kind", "expected \"specs\" or \"suite\"");
-  }
-  return info;
-}
-
-}  // namespace
-
-CompareRun merge_run_directories(const std::vector<std::string>& dirs) {
-  if (dirs.empty()) throw io::InputError("", "no directory to merge");
-  CompareRun run;
-  std::set<std::string> seen;
-  for (std::size_t d = 0; d < dirs.size(); ++d) {
-    const RunInfo info = read_run_info(dirs[d]);
-    const std::string csv = (fs::path(dirs[d]) / "results.csv").string();
-    if (d == 0) {
-      run.info = info;
-      run.info.shards.clear();
-    } else if (info.kind != run.info.kind || info.methods != run.info.methods ||
-               info.n != run.info.n || info.seed != run.info.seed) {
-      throw io::InputError(dirs[d] + "/run.json",
-                           "a different run from " + dirs[0] +
-                               " (kind, methods, suite size and seed must agree)");
-    }
-    for (const std::string& k : info.shards)
-      if (std::find(run.info.shards.begin(), run.info.shards.end(), k) != run.info.shards.end())
-        throw io::InputError(dirs[d] + "/run.json", "shard " + k + " is merged twice");
-    run.info.shards.insert(run.info.shards.end(), info.shards.begin(), info.shards.end());
-    std::set<std::string> mine;
-    for (MethodRow& r : parse_results_csv(io::read_text_file(csv, io::limits::kMaxResultsCsvBytes), csv)) {
-      if (seen.count(r.problem))
-        throw io::InputError(csv, "problem " + r.problem + " is in more than one directory");
-      mine.insert(r.problem);
-      run.rows.push_back(std::move(r));
-    }
-    seen.insert(mine.begin(), mine.end());
-    if (seen.size() > static_cast<std::size_t>(io::limits::kMaxSuiteProblems))
-      throw io::InputError(csv, "the merged run has more than " + std::to_string(io::limits::kMaxSuiteProblems) +
-                                    " problems, the limit of one suite");
-  }
-  bool numeric = true;
-  for (const MethodRow& r : run.rows) numeric = numeric && all_digits(r.problem);
-  std::map<std::string, std::size_t> method_rank;
-  for (std::size_t k = 0; k < run.info.methods.size(); ++k) method_rank[run.info.methods[k]] = k;
-  std::stable_sort(run.rows.begin(), run.rows.end(), [&](const MethodRow& a, const MethodRow& b) {
-    if (a.problem != b.problem) return problem_less(a.problem, b.problem, numeric);
-    return method_rank[a.method] < method_rank[b.method];
-  });
-  std::sort(run.info.shards.begin(), run.info.shards.end(), [](const std::string& a, const std::string& b) {
-    const Shard x = parse_shard(a), y = parse_shard(b);
-    return x.m != y.m ? x.m < y.m : x.k < y.k;
-  });
-  return run;
 }
 
 std::string default_compare_figures_script() { return find_script("compare_figures.py"); }

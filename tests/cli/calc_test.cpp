@@ -90,16 +90,17 @@ TEST(CalcOptions, HelpUnknownOptionsAndArguments) {
   EXPECT_EQ(calc({"-h"}).status, 0);
   EXPECT_EQ(help.err, "");
   EXPECT_EQ(calc({"-h"}).out, help.out);
-  // Usage errors: the message, then the usage, on stderr; status 2.
+  // Usage errors: the message, then the pointer to --help, on stderr; status 2.
+  const std::string see_help = "see 'g4motion calc --help'\n";
   const CommandResult bad = calc({"--bogus", "1"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_EQ(bad.out, "");
-  EXPECT_EQ(bad.err, "g4motion calc: unknown option '--bogus'\n" + help.out);
-  EXPECT_EQ(calc({"1", "--json", "--e1"}).err, "g4motion calc: unknown option '--e1'\n" + help.out);
+  EXPECT_EQ(bad.err, "g4motion calc: unknown option '--bogus'\n" + see_help);
+  EXPECT_EQ(calc({"1", "--json", "--e1"}).err, "g4motion calc: unknown option '--e1'\n" + see_help);
   EXPECT_EQ(calc({}).status, 2);
   EXPECT_EQ(calc({}).err,
             "g4motion calc: expected exactly one EXPR argument, got 0 (quote the expression)\n" +
-                help.out);
+                see_help);
   EXPECT_EQ(calc({"--json"}).status, 2);
   EXPECT_EQ(calc({"1", "2"}).status, 2);
   EXPECT_TRUE(

@@ -136,7 +136,8 @@ TEST_F(CompareCommand, InvalidInputIsStatus2AndWritesNothing) {
     if (args.size() == 2 && args[0] == "--merge") a = args;
     const Result u = run(a);
     EXPECT_EQ(u.status, 2) << a.front() << " " << u.err;
-    EXPECT_NE(u.err.find("usage: g4motion compare"), std::string::npos);
+    EXPECT_NE(u.err.find("see 'g4motion compare --help'"), std::string::npos) << u.err;
+    EXPECT_EQ(u.err.find("usage:"), std::string::npos) << u.err;
   }
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(run({"--help"}).status, 0);

@@ -59,8 +59,9 @@ TEST(Demo, Options) {
   const CommandResult bad = demo({"--bogus"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_EQ(bad.out, "");
-  EXPECT_EQ(bad.err, "g4motion demo: unexpected argument '--bogus'\n" + help.out);
-  EXPECT_EQ(demo({"x"}).err, "g4motion demo: unexpected argument 'x'\n" + help.out);
+  const std::string see_help = "see 'g4motion demo --help'\n";
+  EXPECT_EQ(bad.err, "g4motion demo: unknown option '--bogus' (it takes none)\n" + see_help);
+  EXPECT_EQ(demo({"x"}).err, "g4motion demo: unexpected argument 'x'\n" + see_help);
 }
 
 TEST(Demo, ReportLinesAndChecks) {

@@ -18,6 +18,7 @@
 #include <set>
 #include <string>
 
+#include "g4motion/experiments/compare_shards.hpp"
 #include "g4motion/fitting/interpolation.hpp"
 #include "g4motion/io/errors.hpp"
 #include "g4motion/io/files.hpp"

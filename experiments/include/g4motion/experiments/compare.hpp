@@ -94,12 +94,14 @@ ProblemResult compare_problem(const CompareProblem& problem, const std::vector<s
                               const CompareOptions& options = {});
 
 /// compare_problem over `problems` on `threads` threads (a shared counter hands out problems);
-/// the results in problem order. `progress(done, total)` is called after each problem, from the
-/// worker threads one at a time (it may print; the library does not).
+/// the results in problem order. `completed(result)` and then `progress(done, total)` are called
+/// after each problem, from the worker threads one at a time (progress may print; the library does
+/// not; completed may journal the result, compare_shards.hpp).
 std::vector<ProblemResult> compare_problems(
     const std::vector<CompareProblem>& problems, const std::vector<std::string>& methods,
     const CompareOptions& options, int threads,
-    const std::function<void(std::size_t, std::size_t)>& progress = {});
+    const std::function<void(std::size_t, std::size_t)>& progress = {},
+    const std::function<void(const ProblemResult&)>& completed = {});
 
 /// Wall time of S(t) per pose (ns) over `samples` equally spaced t of [t0, t1], evaluated as one
 /// batch in the held type (no indirection per pose).

@@ -1,6 +1,7 @@
 // The comparison's output directory: results.csv (written and read back), summary.md,
 // profiles.json, run.json (what was run, and the roles of its methods for the figures script),
-// merging shard directories, all written all or nothing. Nothing here prints.
+// all written all or nothing (merging shard directories: compare_shards.hpp). Nothing here
+// prints.
 #pragma once
 
 #include <cstddef>
@@ -15,16 +16,19 @@
 
 namespace g4motion::experiments {
 
-/// What was run, recorded in run.json (and checked by merge): "kind" ("specs" or "suite"),
-/// "methods", and for a suite "n", "seed" and "shards" (the shards it holds, e.g. ["1/3"]).
-/// run.json also lists, under "roles", the methods of the run that hold each role of the
-/// registry (methods.hpp), which the figures script reads.
+/// What was run, recorded in run.json and checked by merge (compare_shards.hpp): "kind" ("specs"
+/// or "suite"), "methods", "version", "problems", "partial", and for a suite "n", "seed" and
+/// "shards" (the shards it holds, e.g. ["1/3"]). run.json also lists, under "roles", the methods
+/// of the run that hold each role of the registry (methods.hpp), which the figures script reads.
 struct RunInfo {
   std::string kind = "specs";
   std::vector<std::string> methods;
   std::size_t n = 0;
   std::uint64_t seed = 0;
   std::vector<std::string> shards;
+  std::string version;       ///< of the program that computed the rows
+  std::size_t problems = 0;  ///< how many problems the run holds (make_run counts them)
+  bool partial = false;      ///< a merge that lacks problems of the suite (--partial)
 };
 
 /// The rows of a run, problem after problem, and how it was run.
@@ -55,11 +59,6 @@ io::Json run_info_json(const RunInfo& info);
 
 /// The run built from problem results (rows in problem order).
 CompareRun make_run(RunInfo info, std::vector<ProblemResult> problems);
-
-/// Reads DIR/results.csv and DIR/run.json of each directory and merges them: the same kind,
-/// methods, n and seed, no problem twice; rows sorted by problem (suite indices numerically) and
-/// then in the methods' order. io::IoError if unreadable, io::InputError if inconsistent.
-CompareRun merge_run_directories(const std::vector<std::string>& dirs);
 
 /// find_script("compare_figures.py") (reproduction.hpp: from any working directory).
 std::string default_compare_figures_script();
