@@ -3,7 +3,10 @@
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev libceres-dev libboost-dev libgtest-dev
           libbenchmark-dev nlohmann-json3-dev libcli11-dev libfmt-dev python3-matplotlib
-          pybind11-dev python3-dev python3-numpy python3-pytest clang-14 libclang-rt-14-dev)
+          pybind11-dev python3-dev python3-numpy python3-pytest clang-14 libclang-rt-14-dev
+          slurm-wlm munge)
+# (slurm-wlm and munge: the single-node Slurm of the "slurm" CTest test, tests/slurm/; their
+# services are not started by the packages here, the test starts its own daemons.)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -40,6 +40,19 @@ foreach(layer algebra motion fitting io experiments cli)
   endif()
 endforeach()
 
+# The Slurm job array of scripts/slurm/compare_array.sh, on a single-node Slurm that the test starts
+# and stops under its own directory of this build tree (tests/slurm/, label "slurm"): skipped (77)
+# where slurm-wlm or munge is missing or cannot start. Ports are asked of the kernel at run time, so
+# the Release and the sanitizer build (or two clones) can run it at once. PROCESSORS 2: the node
+# offers both cores to the array.
+if(TARGET g4motion)
+  add_test(NAME slurm_compare_array
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array_test.sh $<TARGET_FILE:g4motion>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_work)
+  set_tests_properties(slurm_compare_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300
+    PROCESSORS 2)
+endif()
+
 # The fuzz targets' replay tests (tests/fuzz/, label "fuzz"): each target's code run on its whole
 # corpus tests/fuzz/corpus/TARGET with this build's compiler.
 add_subdirectory(fuzz)
