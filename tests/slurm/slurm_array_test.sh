@@ -108,7 +108,7 @@ echo "slurm up: slurmctld port $ctld_port, slurmd port $slurmd_port (pids ${pids
 
 job=$work/job
 start=$(date +%s)
-if ! sbatch --wait --array=1-3 --chdir="$job" --output="$job/task-%a.out" \
+if ! sbatch --wait --array=1-3 --cpus-per-task=1 --chdir="$job" --output="$job/task-%a.out" \
     --export="ALL,G4MOTION=$bin,COMPARE_SUITE=12,COMPARE_SEED=5,COMPARE_SHARDS=3,COMPARE_METHODS=default,COMPARE_OUT=$job/shards" \
     "$src/scripts/slurm/compare_array.sh"; then
   cat "$job"/task-*.out || true
