@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 
@@ -23,6 +24,22 @@ inline std::string source_dir() {
 }
 
 inline std::string examples_path() { return source_dir() + "/papers/mullineux2018/examples.json"; }
+
+/// The whole content of the file at `p` ("" if it cannot be read).
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The lines of `text`, without their newlines.
+inline std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
 
 struct CommandResult {
   int status;

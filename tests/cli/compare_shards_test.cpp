@@ -36,18 +36,10 @@ Result run(const std::vector<std::string>& args) {
   return g4motion::cli::test::run_command(g4motion::cli::run_compare, args);
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const fs::path& p) { return g4motion::cli::test::read_file(p); }
 
 std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
+  return g4motion::cli::test::split_lines(text);
 }
 
 std::vector<std::string> fields(const std::string& line) {
@@ -190,11 +182,15 @@ TEST_F(CompareShards, AKilledShardResumesToTheFilesOfAnUninterruptedRun) {
 
 class CompareMerge : public g4motion::cli::test::TempDirTest {
  protected:
-  // Shard k/4 of a 10-problem suite into dir_/s<k>.
-  std::string shard(int k, const std::string& seed = "3") {
-    const fs::path d = dir_ / ("s" + std::to_string(k));
+  // Shard k/4 of the 10-problem suite of seed 3 into dir_/s<k>.
+  std::string shard(int k) {
+    return shard_of("s" + std::to_string(k), "3", std::to_string(k) + "/4");
+  }
+  // Shard K/M of the 10-problem suite of `seed` into dir_/name.
+  std::string shard_of(const std::string& name, const std::string& seed, const std::string& k_m) {
+    const fs::path d = dir_ / name;
     const Result r = run({"--suite", "10", "--seed", seed, "--methods", "g4_bezier,screw_bezier",
-                          "--shard", std::to_string(k) + "/4", "--out", d.string()});
+                          "--shard", k_m, "--out", d.string()});
     EXPECT_EQ(r.status, 0) << r.err;
     return d.string();
   }
@@ -256,18 +252,8 @@ TEST_F(CompareMerge, AnInconsistentSetIsRefusedNamingWhatDiffers) {
     EXPECT_FALSE(fs::exists(dir_ / "m"));
   };
   // Another seed, another shard count, another version.
-  const fs::path seed8 = dir_ / "seed8";
-  ASSERT_EQ(run({"--suite", "10", "--seed", "8", "--methods", "g4_bezier,screw_bezier", "--shard",
-                 "2/4", "--out", seed8.string()})
-                .status,
-            0);
-  refused({s1, seed8.string()}, "a different run: seed 8 here, 3 in");
-  const fs::path of3 = dir_ / "of3";
-  ASSERT_EQ(run({"--suite", "10", "--seed", "3", "--methods", "g4_bezier,screw_bezier", "--shard",
-                 "2/3", "--out", of3.string()})
-                .status,
-            0);
-  refused({s1, of3.string()}, "shard count M = 3 here (2/3), 4 in");
+  refused({s1, shard_of("seed8", "8", "2/4")}, "a different run: seed 8 here, 3 in");
+  refused({s1, shard_of("of3", "3", "2/3")}, "shard count M = 3 here (2/3), 4 in");
   json j = json::parse(read(fs::path(s2) / "run.json"));
   const std::string original = read(fs::path(s2) / "run.json");
   j["version"] = "0.0.1";

@@ -30,18 +30,10 @@ json examples() {
   return json::parse(in);
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const fs::path& p) { return g4motion::cli::test::read_file(p); }
 
 std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
+  return g4motion::cli::test::split_lines(text);
 }
 
 // The rows of results.csv without the timing columns (construct_us, eval_ns: fields 15 and 16).
