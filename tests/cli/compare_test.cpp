@@ -40,18 +40,10 @@ json examples() {
   return json::parse(in);
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const fs::path& p) { return g4motion::cli::test::read_file(p); }
 
 std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
+  return g4motion::cli::test::split_lines(text);
 }
 
 // The rows of results.csv without the timing columns (construct_us, eval_ns: fields 15 and 16).
@@ -150,7 +142,8 @@ TEST_F(CompareCommand, InvalidInputIsStatus2AndWritesNothing) {
     if (args.size() == 2 && args[0] == "--merge") a = args;
     const Result u = run(a);
     EXPECT_EQ(u.status, 2) << a.front() << " " << u.err;
-    EXPECT_NE(u.err.find("usage: g4motion compare"), std::string::npos);
+    EXPECT_NE(u.err.find("see 'g4motion compare --help'"), std::string::npos) << u.err;
+    EXPECT_EQ(u.err.find("usage:"), std::string::npos) << u.err;
   }
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(run({"--help"}).status, 0);
