@@ -14,7 +14,6 @@
 
 namespace g4motion::app {
 
-using io::AnyMotion;
 using io::make_motion;
 using io::make_motion_file;
 using io::MotionFile;

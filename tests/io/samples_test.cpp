@@ -239,7 +239,7 @@ TEST(SampleMotion, NoFieldIsANegativeZero) {
   // prints "-0": kinematics with a negative zero in every vector and the angle.
   const AnyMotion m = random_motion();
   Kinematics<double> k =
-      kinematics(std::get<BezierMotion<double>>(m), 0.7, Vector3<double>(0.5, -1, 2));
+      kinematics(*m.target<BezierMotion<double>>(), 0.7, Vector3<double>(0.5, -1, 2));
   const Vector3<double> minus_zero(-0.0, -0.0, -0.0);
   k.pose[0] = 1.0;
   for (int i = 1; i < 8; ++i) k.pose[i] = -0.0;
@@ -261,7 +261,7 @@ TEST(SampleMotion, AnAngularAccelerationBeyondDoubleIsAnError) {
   // field finite, is the overflow error naming t (not an "inf" in the output).
   const AnyMotion m = random_motion();
   const Kinematics<double> k =
-      kinematics(std::get<BezierMotion<double>>(m), 0.7, Vector3<double>(0.5, -1, 2));
+      kinematics(*m.target<BezierMotion<double>>(), 0.7, Vector3<double>(0.5, -1, 2));
   EXPECT_NO_THROW(sample_from_kinematics(k, 0.7));
   for (const double bad : {std::numeric_limits<double>::infinity(), std::nan("")}) {
     Kinematics<double> b = k;

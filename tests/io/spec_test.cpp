@@ -87,7 +87,7 @@ TEST(Spec, AngleUnitAppliesToEveryAngularQuantity) {
     }
   }
   EXPECT_NEAR(d.poses[0].twist->angular_velocity.z(), -20 * deg, 1e-16);  // 20°/t, not 20 rad/t
-  const g4motion::io::MotionFile md = g4motion::io::solve(d), mr = g4motion::io::solve(r);
+  const g4motion::io::MotionFile md = g4motion::app::solve(d), mr = g4motion::app::solve(r);
   EXPECT_EQ(md.degree, mr.degree);
   ASSERT_EQ(md.control_poses.size(), mr.control_poses.size());
   for (std::size_t i = 0; i < md.control_poses.size(); ++i)
@@ -105,7 +105,7 @@ TEST(Spec, PositionIsWhereTheReferencePointGoes) {
     {"t": 2, "position": [1.5, 0, 0], "axis": [0, 0, 1], "angle": 120, "velocity": [1, 0, 0],
      "angular_velocity": [0, 0, 0]}]})");
   const g4motion::io::SolveSpec s = g4motion::io::parse_spec(j);
-  const g4motion::io::MotionFile file = g4motion::io::solve(s);
+  const g4motion::io::MotionFile file = g4motion::app::solve(s);
   const g4motion::BezierMotion<double> m(file.control_poses, file.t0, file.t1);
   for (std::size_t i = 0; i < s.poses.size(); ++i) {
     const V want(j["poses"][i]["position"][0].get<double>(), j["poses"][i]["position"][1].get<double>(),
