@@ -561,8 +561,10 @@ std::pair<Pose<T>, Pose<T>> second_pair(const Pose<T>& s0, const Vector3<T>& p, 
                                         const SecondEndRates& second, bool far) {
   if (far) {
     const Pose<T> s1 = far_end_control_pose(s0, p, v, omega, rate);
-    return {s1, second_end_control_pose_of(EndSide::end, s0, s1, p, v, omega, a, alpha, rate,
-                                           second, std::nullopt, EndRoot::positive_cos)};
+    // The far end by time reversal, (v, Ω) → (−v, −Ω) with (a, α) unchanged (what
+    // second_end_control_pose_of does for EndSide::end).
+    return {s1, second_end_control_pose(s0, s1, p, Vector3<T>(-v), Vector3<T>(-omega), a, alpha,
+                                        rate, second)};
   }
   const Pose<T> s1 = end_control_pose(s0, p, v, omega, rate);
   return {s1, second_end_control_pose(s0, s1, p, v, omega, a, alpha, rate, second)};
