@@ -96,9 +96,10 @@ TEST(SecondEndConstruction, ExactKinematicsOfTheBuiltMotionMeetEveryConstraintAt
       cp[2] = second_end_control_pose(e.s0, cp[1], e.p, e.v, e.omega, e.a, e.alpha, e.rate(),
                                       e.second());
       cp[static_cast<std::size_t>(n - 1)] = far_end_control_pose(sn, e.p, e.v, e.omega, e.rate());
-      cp[static_cast<std::size_t>(n - 2)] = second_end_control_pose_of(
-          EndSide::end, sn, cp[static_cast<std::size_t>(n - 1)], e.p, e.v, e.omega, e.a, e.alpha,
-          e.rate(), e.second(), std::nullopt, EndRoot::positive_cos);
+      // The far end by time reversal: (v, Ω) → (−v, −Ω), (a, α) unchanged.
+      cp[static_cast<std::size_t>(n - 2)] = second_end_control_pose(
+          sn, cp[static_cast<std::size_t>(n - 1)], e.p, Vector3<double>(-e.v),
+          Vector3<double>(-e.omega), e.a, e.alpha, e.rate(), e.second());
     } catch (const InfeasibleSecondEndError&) {
       continue;  // counted below: most draws are feasible
     }
