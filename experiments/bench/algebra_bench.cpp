@@ -1,4 +1,4 @@
-// Algebra benchmarks (issue 2): the fast pose product and batched point transform against
+// Algebra benchmarks: the fast pose product and batched point transform against
 // Eigen's Isometry3d, and the exact Laurent-series multivector product against the fast product.
 #include <benchmark/benchmark.h>
 

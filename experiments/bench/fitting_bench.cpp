@@ -1,4 +1,4 @@
-// Benchmarks of the fitting layer (issue 4): the end construction in closed form and by Ceres,
+// Benchmarks of the fitting layer: the end construction in closed form and by Ceres,
 // and clamped cubic B-spline interpolation through 10^6 poses (banded O(N) solve), without and
 // with a velocity at every pose.
 #include <benchmark/benchmark.h>

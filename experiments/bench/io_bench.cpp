@@ -1,8 +1,8 @@
-// io-layer benchmark (issue 9): io::sample_motion over 10⁶ parameters of a degree-4 Bézier motion —
+// io-layer benchmark: io::sample_motion over 10⁶ parameters of a degree-4 Bézier motion —
 // pose, position, velocity, axis, angle and world angular velocity from exact derivatives, what
 // `g4motion sample` and the Python module's BezierMotion.sample compute per parameter. The Python
 // timing script (experiments/python/timing.py) is compared against it. And the streamed writers of
-// `g4motion sample` (issue 11): the CSV writer alone on 10⁶ computed samples, and sampling and
+// `g4motion sample`: the CSV writer alone on 10⁶ computed samples, and sampling and
 // writing together, into a stream that discards the bytes (the cost of the code, not of a disk).
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-// Motion-layer benchmarks (issue 3): pose evaluation of Bézier (n = 3, 4, 8), slerp (n = 4) and
+// Motion-layer benchmarks: pose evaluation of Bézier (n = 3, 4, 8), slerp (n = 4) and
 // B-spline (d = 3) motions, pose + velocity + Ω, 10⁶ uniform samples, and the reference cost of
 // writing 10⁶ poses to memory.
 #include <benchmark/benchmark.h>

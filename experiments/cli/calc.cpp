@@ -1,5 +1,5 @@
-// `g4motion calc [--float] [--json] EXPR`: evaluates exact G4 expressions (issue 2, "g4motion
-// calc"). The language — parser, evaluator, limits and printers — is g4motion::calc's
+// `g4motion calc [--float] [--json] EXPR`: evaluates exact G4 expressions.
+// The language — parser, evaluator, limits and printers — is g4motion::calc's
 // (calc/, g4motion/io/calc.hpp); this command reads its options, calls it and prints.
 #include "g4motion/io/calc.hpp"
 

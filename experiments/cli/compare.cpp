@@ -1,4 +1,4 @@
-// g4motion compare: the comparison experiment of issue 8 — the motion-design methods of the
+// g4motion compare: the comparison experiment — the motion-design methods of the
 // experiments library (g4motion/experiments/compare.hpp: the registry, the metrics, the suite
 // distribution, the output files) on spec files, on a seeded suite (optionally one shard of it),
 // or merging shard directories.

@@ -16,7 +16,7 @@ e23, εω. A point x maps to S̄xS; in a product ``A * B``, A acts first.
 * :func:`end_control_pose`, :func:`end_control_pose_family` -- Theorem 5.1.
 * :func:`calc` -- the exact G4 expression language of ``g4motion calc``.
 * :func:`methods`, :func:`default_methods`, :func:`method_claims`, :func:`method_motion` (a :class:`ComparedMotion`),
-  :func:`compare` -- the comparison methods and metrics of ``g4motion compare`` (issue 8), when
+  :func:`compare` -- the comparison methods and metrics of ``g4motion compare``, when
   the extension was built with the experiments library (``has_compare``; it is built with the
   command line, ``G4MOTION_BUILD_CLI``).
 

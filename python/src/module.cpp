@@ -1,4 +1,4 @@
-// g4motion._g4motion: the pybind11 bindings of g4motion (issue 9), re-exported by the pure-Python
+// g4motion._g4motion: the pybind11 bindings of g4motion, re-exported by the pure-Python
 // package g4motion (python/g4motion/__init__.py).
 //
 // What is bound (Mullineux, Cripps & Cross, CAGD 63 (2018) 135–148):
@@ -638,7 +638,7 @@ py::tuple calc(const std::string& program, bool exact) {
   return py::make_tuple(text, blades);
 }
 
-// ---- the comparison methods of `g4motion compare` (issue 8; experiments/compare.hpp) -----------
+// ---- the comparison methods of `g4motion compare` (experiments/compare.hpp) -----------
 
 #ifdef G4MOTION_PYTHON_HAS_EXPERIMENTS
 
@@ -1126,7 +1126,7 @@ PYBIND11_MODULE(_g4motion, m) {
         "Raises CalcError.");
   m.attr("kMaxDegree") = kMaxDegree;
 
-  // ---- the comparison methods (issue 8), when the module is built with g4motion::experiments ----
+  // ---- the comparison methods, when the module is built with g4motion::experiments ----
 #ifdef G4MOTION_PYTHON_HAS_EXPERIMENTS
   bind_compare(m);
   m.attr("has_compare") = true;

@@ -1,4 +1,4 @@
-"""The comparison methods of `g4motion compare` (issue 8): methods(), method_motion(), compare().
+"""The comparison methods of `g4motion compare`: methods(), method_motion(), compare().
 
 Checked against independent results: solve() for g4_bezier, the spec's own poses and velocities
 (through Pose.from_position_axis_angle), finite differences of evaluate(), and the rows' own

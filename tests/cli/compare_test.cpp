@@ -1,4 +1,4 @@
-// g4motion compare (issue 8): the three forms (specs, --suite with --shard, --merge), the files
+// g4motion compare: the three forms (specs, --suite with --shard, --merge), the files
 // it writes, exit statuses (2 invalid input with a JSON pointer, 3 a problem no method can solve),
 // nothing half-written on failure, and invalid --shard / --methods.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// g4motion sample (issue 3) and the motion file: values against the library and hand
+// g4motion sample and the motion file: values against the library and hand
 // computations, --n spacing, --point, --csv written whole, every malformed field and argument
 // exiting 2 with its name, the degenerate-norm error naming t.
 #include <gtest/gtest.h>

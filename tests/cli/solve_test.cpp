@@ -1,4 +1,4 @@
-// g4motion solve (issue 4): the paper's examples through the command, exit statuses, errors with
+// g4motion solve: the paper's examples through the command, exit statuses, errors with
 // JSON pointers, write-then-rename, nothing written on failure, no NaN.
 #include <gtest/gtest.h>
 

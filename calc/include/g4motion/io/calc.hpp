@@ -1,4 +1,4 @@
-// The calc language (`g4motion calc`, issue 2) as library functions: evaluate a program of exact
+// The calc language (`g4motion calc`) as library functions: evaluate a program of exact
 // G4 expressions (Mullineux, Cripps & Cross 2018, Section 2: e0² = 1/ε, e1² = e2² = e3² = 1,
 // coefficients Laurent series in ε) to a multivector, print it (paper-style text or JSON), read
 // the JSON back, and format an error with a caret under the offending character. The syntax is in

@@ -1,4 +1,4 @@
-// Tokenizer and recursive-descent parser of the calc language (`g4motion calc`; spec: issue 2,
+// Tokenizer and recursive-descent parser of the calc language (`g4motion calc`;
 // "g4motion calc"). Syntax only; names are resolved by the evaluator (calc.hpp).
 //
 // Grammar (whitespace is ignored between tokens):

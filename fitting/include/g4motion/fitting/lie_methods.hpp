@@ -1,4 +1,4 @@
-// Two Lie-group comparison methods of issue 8, piecewise cubic through every pose of a
+// Two Lie-group comparison methods, piecewise cubic through every pose of a
 // MotionProblem (problem.hpp), meeting every pose, reference-point velocity and world angular
 // velocity — the given ones, and at a pose without them the shared rule of problem.hpp
 // (with_twists) — and C¹ at the breakpoints. One cubic per interval [t_k, t_{k+1}],

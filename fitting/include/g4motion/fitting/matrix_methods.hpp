@@ -1,4 +1,4 @@
-// The matrix comparison method of issue 8 (method 6), `belta_kumar`: C. Belta and V. Kumar, "An
+// The matrix comparison method (method 6), `belta_kumar`: C. Belta and V. Kumar, "An
 // SVD-based projection method for interpolation on SE(3)", IEEE Trans. Robotics and Automation
 // 18(3), 2002 — the examples of Section 6 of Mullineux, Cripps & Cross (2018) come from this paper
 // (their [34]).

@@ -1,4 +1,4 @@
-// The problem every comparison method of issue 8 takes, and the one rule by which every piecewise
+// The problem every comparison method takes, and the one rule by which every piecewise
 // method fills a velocity pair that a pose does not give.
 //
 // A problem is poses at strictly increasing parameters t_0 < ... < t_N (N ≥ 1), each optionally

@@ -1,4 +1,4 @@
-// The metrics of issue 8's comparison of motion-design methods, one component for every method:
+// The metrics of the comparison of motion-design methods, one component for every method:
 // they take any g4motion::Motion (concepts.hpp) and a Body (body.hpp), and use only exact
 // derivatives S, S′, S″ (evaluate_with_derivatives) through the formulas of kinematics.hpp — no
 // finite differences. The path length of a

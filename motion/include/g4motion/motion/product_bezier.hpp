@@ -1,4 +1,4 @@
-// Product Bézier motions on SO(3) × R³ (the `product_bezier` comparison method of issue 8): the
+// Product Bézier motions on SO(3) × R³ (the `product_bezier` comparison method): the
 // rotation and the path of one body point — the reference point r (body coordinates) — are
 // interpolated separately, as in the classical "quaternion plus position" curves:
 //   • the rotation by the multiplicative de Casteljau tableau of unit quaternions, each entry

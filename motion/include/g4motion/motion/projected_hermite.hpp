@@ -1,4 +1,4 @@
-// One segment of the Belta–Kumar method (issue 8, method 6; C. Belta and V. Kumar, "An SVD-based
+// One segment of the Belta–Kumar method (C. Belta and V. Kumar, "An SVD-based
 // projection method for interpolation on SE(3)", IEEE Trans. Robotics and Automation 18(3), 2002):
 // on [t0, t1], h = t1 − t0, the cubic Hermite interpolant of the 4×4 homogeneous matrices
 //     M(t) = [A(t) d(t); 0 1] = h00(u) M_0 + h10(u) h M′_0 + h01(u) M_1 + h11(u) h M′_1,
